@@ -51,6 +51,29 @@ def read_registry(path: Path) -> tuple[dict[str, int], list[str]]:
     return values, wanted
 
 
+def read_commands(path: Path, max_version: float = 2.1) -> list[str]:
+    """The desktop GL commands of versions 1.0 ... ``max_version`` (compatibility profile)."""
+    root = ET.parse(path).getroot()
+    names: list[str] = []
+    for feature in root.findall("feature"):
+        if feature.get("api") != "gl" or float(feature.get("number")) > max_version:
+            continue
+        for req in feature.findall("require"):
+            for c in req.findall("command"):
+                if c.get("name") not in names:
+                    names.append(c.get("name"))
+    return names
+
+
+def render_commands(names: list[str]) -> str:
+    body = ",\n".join(f"    {n!r}" for n in names)
+    return (
+        "# GENERATED FILE - do not edit.  Made by tools/gen_enums.py from the Khronos gl.xml registry.\n"
+        '"""The names of every OpenGL 1.0 - 2.1 command (compatibility profile)."""\n\n'
+        f"GL_COMMANDS = (\n{body},\n)\n"
+    )
+
+
 def all_registry_values(path: Path) -> set[int]:
     """Every value the registry assigns to any enum of any API (for collision checks)."""
     root = ET.parse(path).getroot()
@@ -89,6 +112,10 @@ def main() -> None:
     values, wanted = read_registry(registry_path())
     Path(args.out).write_text(render(values, wanted))
     print(f"wrote {len(wanted)} enums to {args.out}")
+    commands = read_commands(registry_path())
+    out = Path(args.out).with_name("_commands.py")
+    out.write_text(render_commands(commands))
+    print(f"wrote {len(commands)} command names to {out}")
 
 
 if __name__ == "__main__":

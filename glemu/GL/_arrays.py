@@ -1,0 +1,288 @@
+"""Client vertex arrays, buffer objects and the array drawing calls (GL 2.1, sections 2.8, 2.9).
+
+Pointer calls and client state are not compiled into display lists (section 5.4); the draws are,
+with the array data dereferenced at compile time.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from glemu import _enums as E
+from glemu.commands import draw as D
+from glemu.commands.errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
+from glemu.context import RECORDER
+from glemu.geometry.client_arrays import ClientArrays, as_raw, gl_type_of
+from glemu.GL import _immediate as IM
+from glemu.GL._immediate import _ctx
+
+
+def _client(ctx) -> ClientArrays:
+    if ctx.client is None:
+        ctx.client = ClientArrays()
+    return ctx.client
+
+
+def _client_state(name, cap, on):
+    ctx = _ctx()
+    ptr = _client(ctx).by_cap(cap)
+    if ptr is None:
+        return ctx.set_error(GL_INVALID_ENUM, name, (cap,), f"client state 0x{int(cap):X}")
+    ptr.enabled = on
+
+
+def glEnableClientState(cap):
+    _client_state("glEnableClientState", cap, True)
+
+
+def glDisableClientState(cap):
+    _client_state("glDisableClientState", cap, False)
+
+
+_ALLOWED = {
+    "vertex": ({2, 3, 4}, {E.GL_SHORT, E.GL_INT, E.GL_FLOAT, E.GL_DOUBLE}),
+    "normal": ({3}, {E.GL_BYTE, E.GL_SHORT, E.GL_INT, E.GL_FLOAT, E.GL_DOUBLE}),
+    "color": ({3, 4}, {E.GL_BYTE, E.GL_UNSIGNED_BYTE, E.GL_SHORT, E.GL_UNSIGNED_SHORT, E.GL_INT,
+                       E.GL_UNSIGNED_INT, E.GL_FLOAT, E.GL_DOUBLE}),
+    "texcoord": ({1, 2, 3, 4}, {E.GL_SHORT, E.GL_INT, E.GL_FLOAT, E.GL_DOUBLE}),
+    "edge": ({1}, {E.GL_UNSIGNED_BYTE}),
+}
+
+
+def _pointer(name, which, size, gltype, stride, pointer):
+    ctx = _ctx()
+    ca = _client(ctx)
+    sizes, types = _ALLOWED[which]
+    if int(size) not in sizes:
+        return ctx.set_error(GL_INVALID_VALUE, name, (size,), "size")
+    if int(gltype) not in {int(t) for t in types}:
+        return ctx.set_error(GL_INVALID_ENUM, name, (gltype,), "type")
+    if int(stride) < 0:
+        return ctx.set_error(GL_INVALID_VALUE, name, (stride,), "negative stride")
+    ptr = getattr(ca, which)
+    ptr.size, ptr.type, ptr.stride = int(size), int(gltype), int(stride)
+    ptr.buffer = ca.array_buffer
+    if ca.array_buffer and (pointer is None or isinstance(pointer, (int, np.integer))):
+        ptr.data, ptr.raw, ptr.offset = None, ca.buffers.get(ca.array_buffer), int(pointer or 0)
+    else:
+        ptr.data, ptr.raw = as_raw(pointer, int(gltype), int(size))
+        ptr.offset = 0
+
+
+def glVertexPointer(size, type, stride, pointer):
+    _pointer("glVertexPointer", "vertex", size, type, stride, pointer)
+
+
+def glNormalPointer(type, stride, pointer):
+    _pointer("glNormalPointer", "normal", 3, type, stride, pointer)
+
+
+def glColorPointer(size, type, stride, pointer):
+    _pointer("glColorPointer", "color", size, type, stride, pointer)
+
+
+def glTexCoordPointer(size, type, stride, pointer):
+    _pointer("glTexCoordPointer", "texcoord", size, type, stride, pointer)
+
+
+def glEdgeFlagPointer(stride, pointer):
+    _pointer("glEdgeFlagPointer", "edge", 1, E.GL_UNSIGNED_BYTE, stride, pointer)
+
+
+def _typed(which, fn_name, gltype, fixed_size=None):
+    dt = {E.GL_FLOAT: np.float32, E.GL_DOUBLE: np.float64, E.GL_INT: np.int32,
+          E.GL_SHORT: np.int16, E.GL_BYTE: np.int8, E.GL_UNSIGNED_BYTE: np.uint8,
+          E.GL_UNSIGNED_INT: np.uint32, E.GL_UNSIGNED_SHORT: np.uint16}[gltype]
+
+    def f(array):
+        arr = np.ascontiguousarray(array, dtype=dt)
+        size = fixed_size or (arr.shape[-1] if arr.ndim > 1 else 1)
+        _pointer(fn_name, which, size, gltype, 0, arr)
+
+    f.__name__ = fn_name
+    f.__doc__ = f"PyOpenGL's typed form: the size is the array's last dimension, type {gltype!r}."
+    return f
+
+
+glVertexPointerf = _typed("vertex", "glVertexPointerf", E.GL_FLOAT)
+glVertexPointerd = _typed("vertex", "glVertexPointerd", E.GL_DOUBLE)
+glVertexPointeri = _typed("vertex", "glVertexPointeri", E.GL_INT)
+glVertexPointers = _typed("vertex", "glVertexPointers", E.GL_SHORT)
+glNormalPointerf = _typed("normal", "glNormalPointerf", E.GL_FLOAT, 3)
+glNormalPointerd = _typed("normal", "glNormalPointerd", E.GL_DOUBLE, 3)
+glNormalPointeri = _typed("normal", "glNormalPointeri", E.GL_INT, 3)
+glNormalPointers = _typed("normal", "glNormalPointers", E.GL_SHORT, 3)
+glNormalPointerb = _typed("normal", "glNormalPointerb", E.GL_BYTE, 3)
+glColorPointerf = _typed("color", "glColorPointerf", E.GL_FLOAT)
+glColorPointerd = _typed("color", "glColorPointerd", E.GL_DOUBLE)
+glColorPointerub = _typed("color", "glColorPointerub", E.GL_UNSIGNED_BYTE)
+glColorPointerb = _typed("color", "glColorPointerb", E.GL_BYTE)
+glColorPointeri = _typed("color", "glColorPointeri", E.GL_INT)
+glColorPointerui = _typed("color", "glColorPointerui", E.GL_UNSIGNED_INT)
+glColorPointers = _typed("color", "glColorPointers", E.GL_SHORT)
+glColorPointerus = _typed("color", "glColorPointerus", E.GL_UNSIGNED_SHORT)
+glTexCoordPointerf = _typed("texcoord", "glTexCoordPointerf", E.GL_FLOAT)
+glTexCoordPointerd = _typed("texcoord", "glTexCoordPointerd", E.GL_DOUBLE)
+glTexCoordPointeri = _typed("texcoord", "glTexCoordPointeri", E.GL_INT)
+glTexCoordPointers = _typed("texcoord", "glTexCoordPointers", E.GL_SHORT)
+
+
+def glDrawArrays(mode, first, count):
+    ctx = _ctx()
+    _client(ctx)
+    ctx.call("glDrawArrays", D.draw_arrays, mode, int(first), int(count), compiled=False)
+
+
+def glDrawElements(mode, count, type, indices):
+    ctx = _ctx()
+    _client(ctx)
+    ctx.call("glDrawElements", D.draw_elements, mode, int(count), type, indices, compiled=False)
+
+
+def glDrawRangeElements(mode, start, end, count, type, indices):
+    ctx = _ctx()
+    _client(ctx)
+    ctx.call("glDrawRangeElements", D.draw_range_elements, mode, int(start), int(end),
+             int(count), type, indices, compiled=False)
+
+
+def glDrawElementsub(mode, indices):
+    glDrawElements(mode, np.asarray(indices).size, E.GL_UNSIGNED_BYTE, indices)
+
+
+def glDrawElementsus(mode, indices):
+    glDrawElements(mode, np.asarray(indices).size, E.GL_UNSIGNED_SHORT, indices)
+
+
+def glDrawElementsui(mode, indices):
+    glDrawElements(mode, np.asarray(indices).size, E.GL_UNSIGNED_INT, indices)
+
+
+def glArrayElement(i):
+    """Section 2.8: the equivalent glEdgeFlag/glTexCoord/glColor/glNormal/glVertex calls."""
+    ctx = _ctx()
+    ca = _client(ctx)
+    i = int(i)
+    if ca.edge.enabled:
+        IM.glEdgeFlag(bool(ca.edge.fetch(i, 1, False)[0, 0]))
+    if ca.texcoord.enabled:
+        t = ca.texcoord.fetch(i, 1, False)[0]
+        IM.glTexCoord4f(*(list(t) + [0.0, 0.0, 1.0][len(t) - 1:] if len(t) < 4 else t))
+    if ca.color.enabled:
+        c = ca.color.fetch(i, 1, True)[0]
+        IM.glColor4f(*(tuple(c) + (1.0,) if len(c) == 3 else tuple(c)))
+    if ca.normal.enabled:
+        IM.glNormal3f(*ca.normal.fetch(i, 1, True)[0])
+    if ca.vertex.enabled:
+        v = ca.vertex.fetch(i, 1, False)[0]
+        IM.glVertex(*v)
+
+
+def glGetPointerv(pname):
+    ctx = _ctx()
+    ca = _client(ctx)
+    which = {E.GL_VERTEX_ARRAY_POINTER: ca.vertex, E.GL_NORMAL_ARRAY_POINTER: ca.normal,
+             E.GL_COLOR_ARRAY_POINTER: ca.color, E.GL_TEXTURE_COORD_ARRAY_POINTER: ca.texcoord,
+             E.GL_EDGE_FLAG_ARRAY_POINTER: ca.edge}
+    for k, v in which.items():
+        if int(k) == int(pname):
+            return v.data if v.data is not None else v.offset
+    return ctx.set_error(GL_INVALID_ENUM, "glGetPointerv", (pname,))
+
+
+# -- buffer objects (host-side) ------------------------------------------------------------------
+def glGenBuffers(n):
+    ctx = _ctx()
+    ca = _client(ctx)
+    names = []
+    for _ in range(int(n)):
+        names.append(ca.next_buffer)
+        ca.buffers[ca.next_buffer] = np.zeros(0, np.uint8)
+        ca.next_buffer += 1
+    return np.uint32(names[0]) if n == 1 else np.array(names, dtype=np.uint32)
+
+
+def glBindBuffer(target, buffer):
+    ctx = _ctx()
+    ca = _client(ctx)
+    b = int(buffer)
+    if b and b not in ca.buffers:
+        ca.buffers[b] = np.zeros(0, np.uint8)
+    if int(target) == int(E.GL_ARRAY_BUFFER):
+        ca.array_buffer = b
+    elif int(target) == int(E.GL_ELEMENT_ARRAY_BUFFER):
+        ca.element_buffer = b
+    else:
+        return ctx.set_error(GL_INVALID_ENUM, "glBindBuffer", (target,))
+
+
+def _bound(ctx, name, target):
+    ca = _client(ctx)
+    t = int(target)
+    if t == int(E.GL_ARRAY_BUFFER):
+        b = ca.array_buffer
+    elif t == int(E.GL_ELEMENT_ARRAY_BUFFER):
+        b = ca.element_buffer
+    else:
+        ctx.set_error(GL_INVALID_ENUM, name, (target,))
+        return None
+    if not b:
+        ctx.set_error(GL_INVALID_OPERATION, name, (target,), "no buffer bound")
+        return None
+    return b
+
+
+def glBufferData(target, size, data=None, usage=None):
+    """PyOpenGL accepts glBufferData(target, size, data, usage) and (target, data, usage)."""
+    ctx = _ctx()
+    if usage is None:
+        size, data, usage = None, size, data
+    b = _bound(ctx, "glBufferData", target)
+    if b is None:
+        return
+    if data is None:
+        store = np.zeros(int(size), np.uint8)
+    else:
+        raw = np.frombuffer(bytes(data), np.uint8) if isinstance(data, (bytes, bytearray)) else \
+            np.ascontiguousarray(data).reshape(-1).view(np.uint8)
+        store = raw.copy() if size is None else raw[:int(size)].copy()
+    ca = ctx.client
+    old = ca.buffers.get(b)
+    ca.buffers[b] = store
+    for ptr in (ca.vertex, ca.normal, ca.color, ca.texcoord, ca.edge):
+        if ptr.buffer == b and ptr.raw is old:
+            ptr.raw = store
+
+
+def glBufferSubData(target, offset, size, data=None):
+    ctx = _ctx()
+    if data is None:
+        size, data = None, size
+    b = _bound(ctx, "glBufferSubData", target)
+    if b is None:
+        return
+    raw = np.ascontiguousarray(data).reshape(-1).view(np.uint8)
+    if size is not None:
+        raw = raw[:int(size)]
+    store = ctx.client.buffers[b]
+    if int(offset) + raw.size > store.size:
+        return ctx.set_error(GL_INVALID_VALUE, "glBufferSubData", (offset,), "out of range")
+    store[int(offset):int(offset) + raw.size] = raw
+
+
+def glDeleteBuffers(n, buffers=None):
+    ctx = _ctx()
+    ca = _client(ctx)
+    names = np.atleast_1d(buffers if buffers is not None else n).tolist()
+    for b in names:
+        ca.buffers.pop(int(b), None)
+        if ca.array_buffer == b:
+            ca.array_buffer = 0
+        if ca.element_buffer == b:
+            ca.element_buffer = 0
+
+
+def glIsBuffer(buffer):
+    return int(buffer) in _client(_ctx()).buffers
+
+
+_ = (RECORDER, gl_type_of)

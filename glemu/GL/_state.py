@@ -1,0 +1,329 @@
+"""The GL state calls: capabilities, transforms, rasterization and per-fragment state.
+
+Each function converts its Python arguments (PyOpenGL's conventions: sequences or numpy arrays
+for vectors and matrices) and hands a state command to the current context.
+"""
+from __future__ import annotations
+
+import glm
+import numpy as np
+
+from glemu.commands import enable as EN
+from glemu.commands import lighting as LI
+from glemu.commands import raster as R
+from glemu.commands import transform as T
+from glemu.GL._immediate import _ctx, _params, _snorm32
+
+
+def _call(name, fn, *args):
+    return _ctx().call(name, fn, *args)
+
+
+def _mat4(m) -> glm.mat4:
+    """A matrix argument: 16 numbers in GL (column-major) order, or a 4x4 array whose memory
+    order is GL's - as PyOpenGL passes it."""
+    a = np.asarray(m, dtype=np.float64).reshape(-1)
+    if a.size != 16:
+        raise ValueError(f"a matrix needs 16 values, got {a.size}")
+    return glm.mat4(*[float(v) for v in a])
+
+
+# -- capabilities ------------------------------------------------------------------------------
+def glEnable(cap):
+    return _call("glEnable", EN.enable, cap)
+
+
+def glDisable(cap):
+    return _call("glDisable", EN.disable, cap)
+
+
+# -- transforms ------------------------------------------------------------------------------------
+def glMatrixMode(mode):
+    return _call("glMatrixMode", T.matrix_mode, mode)
+
+
+def glPushMatrix():
+    return _call("glPushMatrix", T.push_matrix)
+
+
+def glPopMatrix():
+    return _call("glPopMatrix", T.pop_matrix)
+
+
+def glLoadIdentity():
+    return _call("glLoadIdentity", T.load_identity)
+
+
+def glLoadMatrixf(m):
+    return _call("glLoadMatrixf", T.load_matrix, _mat4(m))
+
+
+def glMultMatrixf(m):
+    return _call("glMultMatrixf", T.mult_matrix, _mat4(m))
+
+
+def glLoadTransposeMatrixf(m):
+    return _call("glLoadTransposeMatrixf", T.load_matrix, glm.transpose(_mat4(m)))
+
+
+def glMultTransposeMatrixf(m):
+    return _call("glMultTransposeMatrixf", T.mult_matrix, glm.transpose(_mat4(m)))
+
+
+glLoadMatrixd, glMultMatrixd = glLoadMatrixf, glMultMatrixf
+glLoadTransposeMatrixd, glMultTransposeMatrixd = glLoadTransposeMatrixf, glMultTransposeMatrixf
+
+
+def glTranslatef(x, y, z):
+    return _call("glTranslatef", T.translate, float(x), float(y), float(z))
+
+
+def glScalef(x, y, z):
+    return _call("glScalef", T.scale, float(x), float(y), float(z))
+
+
+def glRotatef(angle, x, y, z):
+    return _call("glRotatef", T.rotate, float(angle), float(x), float(y), float(z))
+
+
+glTranslated, glScaled, glRotated = glTranslatef, glScalef, glRotatef
+
+
+def glFrustum(left, right, bottom, top, near, far):
+    return _call("glFrustum", T.frustum, float(left), float(right), float(bottom), float(top),
+                 float(near), float(far))
+
+
+def glOrtho(left, right, bottom, top, near, far):
+    return _call("glOrtho", T.ortho, float(left), float(right), float(bottom), float(top),
+                 float(near), float(far))
+
+
+def glViewport(x, y, width, height):
+    return _call("glViewport", T.viewport, int(x), int(y), int(width), int(height))
+
+
+def glDepthRange(near, far):
+    return _call("glDepthRange", T.depth_range, near, far)
+
+
+glDepthRangef = glDepthRange
+
+
+def glClipPlane(plane, equation):
+    return _call("glClipPlane", T.clip_plane, plane, tuple(float(v) for v in equation))
+
+
+def glGetClipPlane(plane):
+    return np.array(_ctx().call("glGetClipPlane", T.get_clip_plane, plane, compiled=False),
+                    dtype=np.float64)
+
+
+# -- lighting ----------------------------------------------------------------------------------------
+def glLightf(light, pname, param):
+    return _call("glLightf", LI.light, light, pname, (param,), True)
+
+
+def glLighti(light, pname, param):
+    return _call("glLighti", LI.light, light, pname, (param,), True)
+
+
+def glLightfv(light, pname, params):
+    return _call("glLightfv", LI.light, light, pname, _params(params), False)
+
+
+def glLightiv(light, pname, params):
+    p = _params(params)
+    if int(pname) in (0x1200, 0x1201, 0x1202):  # colours map linearly (Table 2.9)
+        p = tuple(_snorm32(v) for v in p)
+    return _call("glLightiv", LI.light, light, pname, p, False)
+
+
+def glLight(light, pname, params):
+    if isinstance(params, (int, float)):
+        return glLightf(light, pname, params)
+    return glLightfv(light, pname, params)
+
+
+def glLightModelf(pname, param):
+    return _call("glLightModelf", LI.light_model, pname, (param,), True)
+
+
+def glLightModeli(pname, param):
+    return _call("glLightModeli", LI.light_model, pname, (param,), True)
+
+
+def glLightModelfv(pname, params):
+    return _call("glLightModelfv", LI.light_model, pname, _params(params), False)
+
+
+def glLightModeliv(pname, params):
+    p = _params(params)
+    if int(pname) == 0x0B53:  # GL_LIGHT_MODEL_AMBIENT
+        p = tuple(_snorm32(v) for v in p)
+    return _call("glLightModeliv", LI.light_model, pname, p, False)
+
+
+def glLightModel(pname, params):
+    if isinstance(params, (int, float)):
+        return glLightModelf(pname, params)
+    return glLightModelfv(pname, params)
+
+
+def glColorMaterial(face, mode):
+    return _call("glColorMaterial", LI.color_material, face, mode)
+
+
+def glShadeModel(mode):
+    return _call("glShadeModel", LI.shade_model, mode)
+
+
+# -- framebuffer and fragment state ------------------------------------------------------------------
+def glClear(mask):
+    return _call("glClear", R.clear, mask)
+
+
+def glClearColor(r, g, b, a):
+    return _call("glClearColor", R.clear_color, r, g, b, a)
+
+
+def glClearDepth(depth):
+    return _call("glClearDepth", R.clear_depth, depth)
+
+
+glClearDepthf = glClearDepth
+
+
+def glClearStencil(s):
+    return _call("glClearStencil", R.clear_stencil, s)
+
+
+def glClearAccum(r, g, b, a):
+    return _call("glClearAccum", R.clear_accum, r, g, b, a)
+
+
+def glDepthFunc(func):
+    return _call("glDepthFunc", R.depth_func, func)
+
+
+def glDepthMask(flag):
+    return _call("glDepthMask", R.depth_mask, flag)
+
+
+def glColorMask(r, g, b, a):
+    return _call("glColorMask", R.color_mask, r, g, b, a)
+
+
+def glCullFace(mode):
+    return _call("glCullFace", R.cull_face, mode)
+
+
+def glFrontFace(mode):
+    return _call("glFrontFace", R.front_face, mode)
+
+
+def glPolygonMode(face, mode):
+    return _call("glPolygonMode", R.polygon_mode, face, mode)
+
+
+def glPolygonOffset(factor, units):
+    return _call("glPolygonOffset", R.polygon_offset, factor, units)
+
+
+def glPointSize(size):
+    return _call("glPointSize", R.point_size, size)
+
+
+def glLineWidth(width):
+    return _call("glLineWidth", R.line_width, width)
+
+
+def glLineStipple(factor, pattern):
+    return _call("glLineStipple", R.line_stipple, factor, pattern)
+
+
+def glBlendFunc(sfactor, dfactor):
+    return _call("glBlendFunc", R.blend_func, sfactor, dfactor)
+
+
+def glBlendFuncSeparate(srgb, drgb, salpha, dalpha):
+    return _call("glBlendFuncSeparate", R.blend_func_separate, srgb, drgb, salpha, dalpha)
+
+
+def glBlendEquation(mode):
+    return _call("glBlendEquation", R.blend_equation, mode)
+
+
+def glBlendColor(r, g, b, a):
+    return _call("glBlendColor", R.blend_color, r, g, b, a)
+
+
+def glAlphaFunc(func, ref):
+    return _call("glAlphaFunc", R.alpha_func, func, ref)
+
+
+def glStencilFunc(func, ref, mask):
+    return _call("glStencilFunc", R.stencil_func, func, ref, mask)
+
+
+def glStencilOp(fail, zfail, zpass):
+    return _call("glStencilOp", R.stencil_op, fail, zfail, zpass)
+
+
+def glStencilMask(mask):
+    return _call("glStencilMask", R.stencil_mask, mask)
+
+
+def glScissor(x, y, width, height):
+    return _call("glScissor", R.scissor, x, y, width, height)
+
+
+def glLogicOp(opcode):
+    return _call("glLogicOp", R.logic_op, opcode)
+
+
+def glHint(target, mode):
+    return _call("glHint", R.hint, target, mode)
+
+
+def glDrawBuffer(mode):
+    return _call("glDrawBuffer", R.draw_buffer, mode)
+
+
+def glReadBuffer(mode):
+    return _call("glReadBuffer", R.read_buffer, mode)
+
+
+def glFogf(pname, param):
+    return _call("glFogf", R.fog, pname, (param,), True)
+
+
+def glFogi(pname, param):
+    return _call("glFogi", R.fog, pname, (param,), True)
+
+
+def glFogfv(pname, params):
+    return _call("glFogfv", R.fog, pname, _params(params), False)
+
+
+def glFogiv(pname, params):
+    p = _params(params)
+    if int(pname) == 0x0B66:  # GL_FOG_COLOR
+        p = tuple(_snorm32(v) for v in p)
+    return _call("glFogiv", R.fog, pname, p, False)
+
+
+def glFog(pname, params):
+    if isinstance(params, (int, float)):
+        return glFogf(pname, params)
+    return glFogfv(pname, params)
+
+
+def glFlush():
+    ctx = _ctx()
+    ctx.call("glFlush", R.flush, compiled=False)
+
+
+def glFinish():
+    ctx = _ctx()
+    ctx.call("glFinish", R.finish, compiled=False)

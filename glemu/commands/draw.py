@@ -1,0 +1,98 @@
+"""glDrawArrays, glDrawElements, glArrayElement (GL 2.1 specification, section 2.8)."""
+from __future__ import annotations
+
+import numpy as np
+
+from glemu import _enums as E
+from glemu.commands.errors import invalid_enum, invalid_operation, invalid_value
+from glemu.geometry import display_lists as DL
+from glemu.geometry import primitives as P
+
+_INDEX_TYPES = {int(E.GL_UNSIGNED_BYTE): np.uint8, int(E.GL_UNSIGNED_SHORT): np.uint16,
+                int(E.GL_UNSIGNED_INT): np.uint32}
+
+
+def _segments(mode: int, count: int, edge_flags: np.ndarray | None, remap=None) -> list:
+    base = P.BASE[mode]
+    idx = P.indices(mode, count)
+    edges = P.polygon_edges(mode, count)
+    if edges is not None and edge_flags is not None:
+        edges = edges & edge_flags[idx.reshape(-1, 3)]
+    if remap is not None:
+        idx = remap[idx]
+    return [(base, np.ascontiguousarray(idx, dtype=np.int32), edges)]
+
+
+def _current_or_nan(ctx):
+    if ctx.compiling is not None:
+        return DL.NAN3, DL.NAN4, DL.NAN4
+    c = ctx.state.current
+    return c.normal, c.color, c.texcoord
+
+
+def _emit(ctx, vertices: np.ndarray, segments: list) -> None:
+    if ctx.compiling is not None:
+        ctx.compiling.items.append(("geometry", ctx._make_geometry(vertices, None, segments)))
+    else:
+        ctx.renderer.draw_dynamic(vertices, None, segments)
+
+
+def draw_arrays(ctx, mode: int, first: int, count: int) -> None:
+    m = int(mode)
+    if m not in P.PRIMITIVE_MODES:
+        raise invalid_enum(f"primitive mode 0x{m:X}")
+    if count < 0 or first < 0:
+        raise invalid_value("negative first or count")
+    ca = ctx.client
+    if not ca.vertex.enabled or count == 0:
+        return
+    ctx.close_list_chunk()
+    n, c, t = _current_or_nan(ctx)
+    vertices = ca.gather(first, count, n, c, t)
+    _emit(ctx, vertices, _segments(m, count, ca.edge_flags(first, count)))
+
+
+def element_indices(ctx, count: int, gltype: int, indices) -> np.ndarray:
+    t = int(gltype)
+    if t not in _INDEX_TYPES:
+        raise invalid_enum(f"index type 0x{t:X}")
+    dt = _INDEX_TYPES[t]
+    ca = ctx.client
+    if indices is None or isinstance(indices, (int, np.integer)):
+        if not ca.element_buffer:
+            raise invalid_operation("glDrawElements with an offset and no element buffer bound")
+        buf = ca.buffers.get(ca.element_buffer)
+        off = int(indices or 0)
+        return np.frombuffer(buf, dtype=dt, count=count, offset=off).astype(np.int64)
+    arr = np.asarray(indices)
+    if isinstance(indices, (bytes, bytearray)):
+        arr = np.frombuffer(indices, dtype=dt)
+    elif arr.dtype != dt:
+        arr = arr.astype(dt)
+    return arr.reshape(-1)[:count].astype(np.int64)
+
+
+def draw_elements(ctx, mode: int, count: int, gltype: int, indices) -> None:
+    m = int(mode)
+    if m not in P.PRIMITIVE_MODES:
+        raise invalid_enum(f"primitive mode 0x{m:X}")
+    if count < 0:
+        raise invalid_value("negative count")
+    idx = element_indices(ctx, count, gltype, indices)
+    ca = ctx.client
+    if not ca.vertex.enabled or count == 0:
+        return
+    ctx.close_list_chunk()
+    lo, hi = int(idx.min()), int(idx.max())
+    n, c, t = _current_or_nan(ctx)
+    vertices = ca.gather(lo, hi - lo + 1, n, c, t)
+    local = (idx - lo).astype(np.int32)
+    flags = ca.edge_flags(lo, hi - lo + 1)
+    edge_flags = flags[local] if flags is not None else None
+    _emit(ctx, vertices, _segments(m, len(local), edge_flags, remap=local))
+
+
+def draw_range_elements(ctx, mode, start, end, count, gltype, indices) -> None:
+    if end < start:
+        raise invalid_value("end < start")
+    draw_elements(ctx, mode, count, gltype, indices)

@@ -1,0 +1,226 @@
+"""State queries: glGet{Boolean,Integer,Float,Double}v, glIsEnabled, glGetString
+(GL 2.1 specification, section 6 and its state tables).
+
+``value(ctx, pname)`` returns a tuple of numbers (or a 4x4 matrix as 16 numbers in GL order);
+the API layer shapes it as PyOpenGL does.  Unknown names are GL_INVALID_ENUM.
+"""
+from __future__ import annotations
+
+from typing import Callable
+
+import glm
+
+from glemu import _enums as E
+from glemu.commands import enable as EN
+from glemu.commands.errors import invalid_enum
+from glemu.state import transform as TS
+
+GL = E
+
+
+def _m(m: glm.mat4) -> tuple:
+    return tuple(v for col in m.to_tuple() for v in col)
+
+
+def _mt(m: glm.mat4) -> tuple:
+    return _m(glm.transpose(m))
+
+
+def _getters() -> dict[int, Callable]:
+    g: dict[int, Callable] = {}
+
+    def add(name: str, fn: Callable) -> None:
+        g[int(getattr(E, name))] = fn
+
+    t = lambda c: c.state.transform  # noqa: E731
+    add("GL_MATRIX_MODE", lambda c: (t(c).matrix_mode,))
+    add("GL_MODELVIEW_MATRIX", lambda c: _m(t(c).modelview.top))
+    add("GL_PROJECTION_MATRIX", lambda c: _m(t(c).projection.top))
+    add("GL_TEXTURE_MATRIX", lambda c: _m(t(c).texture.top))
+    add("GL_TRANSPOSE_MODELVIEW_MATRIX", lambda c: _mt(t(c).modelview.top))
+    add("GL_TRANSPOSE_PROJECTION_MATRIX", lambda c: _mt(t(c).projection.top))
+    add("GL_TRANSPOSE_TEXTURE_MATRIX", lambda c: _mt(t(c).texture.top))
+    add("GL_MODELVIEW_STACK_DEPTH", lambda c: (t(c).modelview.depth,))
+    add("GL_PROJECTION_STACK_DEPTH", lambda c: (t(c).projection.depth,))
+    add("GL_TEXTURE_STACK_DEPTH", lambda c: (t(c).texture.depth,))
+    add("GL_MAX_MODELVIEW_STACK_DEPTH", lambda c: (TS.MAX_MODELVIEW_STACK_DEPTH,))
+    add("GL_MAX_PROJECTION_STACK_DEPTH", lambda c: (TS.MAX_PROJECTION_STACK_DEPTH,))
+    add("GL_MAX_TEXTURE_STACK_DEPTH", lambda c: (TS.MAX_TEXTURE_STACK_DEPTH,))
+    add("GL_VIEWPORT", lambda c: t(c).viewport)
+    add("GL_DEPTH_RANGE", lambda c: t(c).depth_range)
+    add("GL_MAX_VIEWPORT_DIMS", lambda c: (16384, 16384))
+    add("GL_MAX_CLIP_PLANES", lambda c: (TS.MAX_CLIP_PLANES,))
+    add("GL_MAX_LIGHTS", lambda c: (8,))
+    add("GL_MAX_LIST_NESTING", lambda c: (64,))
+    add("GL_MAX_ATTRIB_STACK_DEPTH", lambda c: (16,))
+    add("GL_MAX_CLIENT_ATTRIB_STACK_DEPTH", lambda c: (16,))
+    add("GL_MAX_TEXTURE_SIZE", lambda c: (16384,))
+    add("GL_MAX_TEXTURE_UNITS", lambda c: (1,))
+    add("GL_MAX_ELEMENTS_VERTICES", lambda c: (2 ** 31 - 1,))
+    add("GL_MAX_ELEMENTS_INDICES", lambda c: (2 ** 31 - 1,))
+    add("GL_ATTRIB_STACK_DEPTH", lambda c: (len(c.attrib_stack),))
+    add("GL_CLIENT_ATTRIB_STACK_DEPTH", lambda c: (len(c.client_attrib_stack),))
+    add("GL_POINT_SIZE_RANGE", lambda c: (1.0, 255.0))
+    add("GL_ALIASED_POINT_SIZE_RANGE", lambda c: (1.0, 255.0))
+    add("GL_LINE_WIDTH_RANGE", lambda c: (1.0, 255.0))
+    add("GL_ALIASED_LINE_WIDTH_RANGE", lambda c: (1.0, 255.0))
+    add("GL_POINT_SIZE_GRANULARITY", lambda c: (0.125,))
+    add("GL_LINE_WIDTH_GRANULARITY", lambda c: (0.125,))
+    add("GL_SUBPIXEL_BITS", lambda c: (8,))
+    # current values
+    cur = lambda c: c.state.current  # noqa: E731
+    add("GL_CURRENT_COLOR", lambda c: cur(c).color)
+    add("GL_CURRENT_NORMAL", lambda c: cur(c).normal)
+    add("GL_CURRENT_TEXTURE_COORDS", lambda c: cur(c).texcoord)
+    add("GL_EDGE_FLAG", lambda c: (cur(c).edge_flag,))
+    add("GL_CURRENT_RASTER_POSITION", lambda c: cur(c).raster_position)
+    add("GL_CURRENT_RASTER_COLOR", lambda c: cur(c).raster_color)
+    add("GL_CURRENT_RASTER_DISTANCE", lambda c: (cur(c).raster_distance,))
+    add("GL_CURRENT_RASTER_TEXTURE_COORDS", lambda c: cur(c).raster_texcoord)
+    add("GL_CURRENT_RASTER_POSITION_VALID", lambda c: (cur(c).raster_valid,))
+    # lighting
+    lt = lambda c: c.state.lighting  # noqa: E731
+    add("GL_SHADE_MODEL", lambda c: (lt(c).shade_model,))
+    add("GL_LIGHT_MODEL_AMBIENT", lambda c: lt(c).model_ambient)
+    add("GL_LIGHT_MODEL_LOCAL_VIEWER", lambda c: (lt(c).local_viewer,))
+    add("GL_LIGHT_MODEL_TWO_SIDE", lambda c: (lt(c).two_side,))
+    add("GL_LIGHT_MODEL_COLOR_CONTROL", lambda c: (
+        int(E.GL_SEPARATE_SPECULAR_COLOR) if lt(c).separate_specular else int(E.GL_SINGLE_COLOR),))
+    add("GL_COLOR_MATERIAL_FACE", lambda c: (lt(c).color_material_face,))
+    add("GL_COLOR_MATERIAL_PARAMETER", lambda c: (lt(c).color_material_mode,))
+    # rasterization
+    add("GL_POINT_SIZE", lambda c: (c.state.point.size,))
+    add("GL_LINE_WIDTH", lambda c: (c.state.line.width,))
+    add("GL_LINE_STIPPLE_PATTERN", lambda c: (c.state.line.stipple_pattern,))
+    add("GL_LINE_STIPPLE_REPEAT", lambda c: (c.state.line.stipple_factor,))
+    p = lambda c: c.state.polygon  # noqa: E731
+    add("GL_CULL_FACE_MODE", lambda c: (p(c).cull_face_mode,))
+    add("GL_FRONT_FACE", lambda c: (p(c).front_face,))
+    add("GL_POLYGON_MODE", lambda c: (p(c).mode_front, p(c).mode_back))
+    add("GL_POLYGON_OFFSET_FACTOR", lambda c: (p(c).offset_factor,))
+    add("GL_POLYGON_OFFSET_UNITS", lambda c: (p(c).offset_units,))
+    # per-fragment
+    d = lambda c: c.state.depth  # noqa: E731
+    add("GL_DEPTH_FUNC", lambda c: (d(c).func,))
+    add("GL_DEPTH_WRITEMASK", lambda c: (d(c).mask,))
+    add("GL_DEPTH_CLEAR_VALUE", lambda c: (d(c).clear,))
+    st = lambda c: c.state.stencil  # noqa: E731
+    add("GL_STENCIL_FUNC", lambda c: (st(c).func,))
+    add("GL_STENCIL_REF", lambda c: (st(c).ref,))
+    add("GL_STENCIL_VALUE_MASK", lambda c: (st(c).value_mask & (2 ** 31 - 1) if False else
+                                            st(c).value_mask & 0xFF,))
+    add("GL_STENCIL_FAIL", lambda c: (st(c).fail,))
+    add("GL_STENCIL_PASS_DEPTH_FAIL", lambda c: (st(c).zfail,))
+    add("GL_STENCIL_PASS_DEPTH_PASS", lambda c: (st(c).zpass,))
+    add("GL_STENCIL_WRITEMASK", lambda c: (st(c).write_mask & 0xFF,))
+    add("GL_STENCIL_CLEAR_VALUE", lambda c: (st(c).clear,))
+    col = lambda c: c.state.color  # noqa: E731
+    add("GL_COLOR_CLEAR_VALUE", lambda c: col(c).clear_color)
+    add("GL_COLOR_WRITEMASK", lambda c: col(c).color_mask)
+    add("GL_ALPHA_TEST_FUNC", lambda c: (col(c).alpha_func,))
+    add("GL_ALPHA_TEST_REF", lambda c: (col(c).alpha_ref,))
+    add("GL_BLEND_SRC", lambda c: (col(c).blend_src_rgb,))
+    add("GL_BLEND_DST", lambda c: (col(c).blend_dst_rgb,))
+    add("GL_BLEND_SRC_RGB", lambda c: (col(c).blend_src_rgb,))
+    add("GL_BLEND_DST_RGB", lambda c: (col(c).blend_dst_rgb,))
+    add("GL_BLEND_SRC_ALPHA", lambda c: (col(c).blend_src_alpha,))
+    add("GL_BLEND_DST_ALPHA", lambda c: (col(c).blend_dst_alpha,))
+    add("GL_BLEND_EQUATION", lambda c: (col(c).blend_eq_rgb,))
+    add("GL_BLEND_COLOR", lambda c: col(c).blend_color)
+    add("GL_LOGIC_OP_MODE", lambda c: (col(c).logic_op,))
+    add("GL_DRAW_BUFFER", lambda c: (col(c).draw_buffer,))
+    add("GL_READ_BUFFER", lambda c: (col(c).read_buffer,))
+    add("GL_SCISSOR_BOX", lambda c: c.state.scissor.box)
+    f = lambda c: c.state.fog  # noqa: E731
+    add("GL_FOG_MODE", lambda c: (f(c).mode,))
+    add("GL_FOG_DENSITY", lambda c: (f(c).density,))
+    add("GL_FOG_START", lambda c: (f(c).start,))
+    add("GL_FOG_END", lambda c: (f(c).end,))
+    add("GL_FOG_COLOR", lambda c: f(c).color)
+    add("GL_FOG_INDEX", lambda c: (f(c).index,))
+    add("GL_FOG_COORDINATE_SOURCE", lambda c: (f(c).coord_src,))
+    # framebuffer
+    fb = lambda c: c.framebuffer  # noqa: E731
+    for name in ("GL_RED_BITS", "GL_GREEN_BITS", "GL_BLUE_BITS"):
+        add(name, lambda c: (8,))
+    add("GL_ALPHA_BITS", lambda c: (8 if fb(c).alpha else 0,))
+    add("GL_DEPTH_BITS", lambda c: (24 if fb(c).depth else 0,))
+    add("GL_STENCIL_BITS", lambda c: (8 if fb(c).stencil else 0,))
+    for name in ("GL_ACCUM_RED_BITS", "GL_ACCUM_GREEN_BITS", "GL_ACCUM_BLUE_BITS",
+                 "GL_ACCUM_ALPHA_BITS", "GL_INDEX_BITS", "GL_AUX_BUFFERS"):
+        add(name, lambda c: (0,))
+    add("GL_DOUBLEBUFFER", lambda c: (c.double_buffered,))
+    add("GL_STEREO", lambda c: (False,))
+    add("GL_RGBA_MODE", lambda c: (True,))
+    add("GL_INDEX_MODE", lambda c: (False,))
+    add("GL_SAMPLE_BUFFERS", lambda c: (1 if fb(c).samples else 0,))
+    add("GL_SAMPLES", lambda c: (fb(c).samples,))
+    add("GL_RENDER_MODE", lambda c: (int(E.GL_RENDER),))
+    # lists
+    add("GL_LIST_BASE", lambda c: (c.state.lists.base,))
+    add("GL_LIST_INDEX", lambda c: (c.compiling.name if c.compiling else 0,))
+    add("GL_LIST_MODE", lambda c: (c.compiling.mode if c.compiling else 0,))
+    # textures
+    tu = lambda c: c.state.texture.units[c.state.texture.active]  # noqa: E731
+    add("GL_TEXTURE_BINDING_2D", lambda c: (tu(c).bound_2d,))
+    add("GL_ACTIVE_TEXTURE", lambda c: (int(E.GL_TEXTURE0) + c.state.texture.active,))
+    add("GL_CLIENT_ACTIVE_TEXTURE", lambda c: (int(E.GL_TEXTURE0),))
+    # hints
+    for name in ("GL_PERSPECTIVE_CORRECTION_HINT", "GL_POINT_SMOOTH_HINT", "GL_LINE_SMOOTH_HINT",
+                 "GL_POLYGON_SMOOTH_HINT", "GL_FOG_HINT", "GL_GENERATE_MIPMAP_HINT",
+                 "GL_TEXTURE_COMPRESSION_HINT", "GL_PHONG_HINT_WIN"):
+        code = int(getattr(E, name))
+        g[code] = lambda c, code=code: (c.state.hints.values.get(code, int(E.GL_DONT_CARE)),)
+    # client arrays
+    g.update(_client_getters())
+    return g
+
+
+def _client_getters() -> dict[int, Callable]:
+    from glemu.geometry.client_arrays import ARRAY_QUERIES
+
+    return ARRAY_QUERIES
+
+
+_GETTERS: dict[int, Callable] | None = None
+
+
+def value(ctx, pname: int) -> tuple:
+    global _GETTERS
+    if _GETTERS is None:
+        _GETTERS = _getters()
+    p = int(pname)
+    fn = _GETTERS.get(p)
+    if fn is not None:
+        return tuple(fn(ctx))
+    if p in EN.CAPABILITIES or p in EN.NOT_EMULATED:
+        return (EN.is_enabled(ctx, p),)
+    raise invalid_enum(f"glGet parameter 0x{p:X}")
+
+
+#: pnames whose values are matrices (returned as 4x4 arrays, in GL memory order).
+MATRIX_PNAMES = {int(getattr(E, n)) for n in (
+    "GL_MODELVIEW_MATRIX", "GL_PROJECTION_MATRIX", "GL_TEXTURE_MATRIX",
+    "GL_TRANSPOSE_MODELVIEW_MATRIX", "GL_TRANSPOSE_PROJECTION_MATRIX",
+    "GL_TRANSPOSE_TEXTURE_MATRIX")}
+#: pnames whose values are colours (integer queries map them as section 6.1.2 says).
+COLOR_PNAMES = {int(getattr(E, n)) for n in (
+    "GL_CURRENT_COLOR", "GL_CURRENT_RASTER_COLOR", "GL_LIGHT_MODEL_AMBIENT", "GL_COLOR_CLEAR_VALUE",
+    "GL_FOG_COLOR", "GL_BLEND_COLOR", "GL_DEPTH_CLEAR_VALUE", "GL_ALPHA_TEST_REF",
+    "GL_CURRENT_NORMAL", "GL_DEPTH_RANGE")}
+
+
+def get_string(ctx, name: int) -> bytes:
+    n = int(name)
+    if n == int(E.GL_VENDOR):
+        return b"glemu"
+    if n == int(E.GL_RENDERER):
+        r = ctx.mgl.info.get("GL_RENDERER", "")
+        return f"glemu on {r}".encode()
+    if n == int(E.GL_VERSION):
+        from glemu import __version__
+
+        return f"1.5 glemu {__version__}".encode()
+    if n == int(E.GL_EXTENSIONS):
+        return b"GL_WIN_phong_shading GL_EXT_separate_specular_color GL_EXT_rescale_normal"
+    raise invalid_enum(f"glGetString name 0x{n:X}")

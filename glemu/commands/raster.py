@@ -1,0 +1,238 @@
+"""Rasterization, per-fragment and framebuffer commands (GL 2.1 specification, chapters 3, 4)."""
+from __future__ import annotations
+
+from glemu import _enums as E
+from glemu.commands.errors import check_enum, invalid_enum, invalid_value
+from glemu.error import NotEmulatedError
+from glemu.state import next_serial
+
+_FUNCS = {int(getattr(E, n)) for n in ("GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL",
+                                       "GL_GREATER", "GL_NOTEQUAL", "GL_GEQUAL", "GL_ALWAYS")}
+_FACES = {int(E.GL_FRONT), int(E.GL_BACK), int(E.GL_FRONT_AND_BACK)}
+_POLY_MODES = {int(E.GL_POINT), int(E.GL_LINE), int(E.GL_FILL)}
+_BLEND_FACTORS = {int(getattr(E, n)) for n in (
+    "GL_ZERO", "GL_ONE", "GL_SRC_COLOR", "GL_ONE_MINUS_SRC_COLOR", "GL_DST_COLOR",
+    "GL_ONE_MINUS_DST_COLOR", "GL_SRC_ALPHA", "GL_ONE_MINUS_SRC_ALPHA", "GL_DST_ALPHA",
+    "GL_ONE_MINUS_DST_ALPHA", "GL_CONSTANT_COLOR", "GL_ONE_MINUS_CONSTANT_COLOR",
+    "GL_CONSTANT_ALPHA", "GL_ONE_MINUS_CONSTANT_ALPHA", "GL_SRC_ALPHA_SATURATE")}
+_BLEND_EQ = {int(getattr(E, n)) for n in ("GL_FUNC_ADD", "GL_FUNC_SUBTRACT",
+                                          "GL_FUNC_REVERSE_SUBTRACT", "GL_MIN", "GL_MAX")}
+_STENCIL_OPS = {int(getattr(E, n)) for n in ("GL_KEEP", "GL_ZERO", "GL_REPLACE", "GL_INCR",
+                                             "GL_DECR", "GL_INVERT", "GL_INCR_WRAP",
+                                             "GL_DECR_WRAP")}
+_LOGIC_OPS = set(range(0x1500, 0x1510))
+_HINT_TARGETS = {int(getattr(E, n)) for n in (
+    "GL_PERSPECTIVE_CORRECTION_HINT", "GL_POINT_SMOOTH_HINT", "GL_LINE_SMOOTH_HINT",
+    "GL_POLYGON_SMOOTH_HINT", "GL_FOG_HINT", "GL_GENERATE_MIPMAP_HINT",
+    "GL_TEXTURE_COMPRESSION_HINT", "GL_FRAGMENT_SHADER_DERIVATIVE_HINT", "GL_PHONG_HINT_WIN")}
+_HINT_MODES = {int(E.GL_FASTEST), int(E.GL_NICEST), int(E.GL_DONT_CARE)}
+_CLEAR_BITS = (int(E.GL_COLOR_BUFFER_BIT) | int(E.GL_DEPTH_BUFFER_BIT)
+               | int(E.GL_STENCIL_BUFFER_BIT) | int(E.GL_ACCUM_BUFFER_BIT))
+_DRAW_BUFFERS = {int(getattr(E, n)) for n in ("GL_NONE", "GL_FRONT_LEFT", "GL_FRONT_RIGHT",
+                                              "GL_BACK_LEFT", "GL_BACK_RIGHT", "GL_FRONT",
+                                              "GL_BACK", "GL_LEFT", "GL_RIGHT",
+                                              "GL_FRONT_AND_BACK")}
+
+
+def _clamp01(v: float) -> float:
+    return min(max(float(v), 0.0), 1.0)
+
+
+def clear(ctx, mask: int) -> None:
+    mask = int(mask)
+    if mask & ~_CLEAR_BITS:
+        raise invalid_value("glClear mask has bits other than the buffer bits")
+    fb = ctx.framebuffer
+    bits = mask & int(E.GL_COLOR_BUFFER_BIT)
+    if fb.depth:
+        bits |= mask & int(E.GL_DEPTH_BUFFER_BIT)
+    if fb.stencil:
+        bits |= mask & int(E.GL_STENCIL_BUFFER_BIT)
+    if bits:
+        ctx.renderer.pipeline.apply_clear(ctx.state)
+        ctx.raw.glClear(bits)
+
+
+def clear_color(ctx, r, g, b, a) -> None:
+    ctx.state.color.clear_color = (_clamp01(r), _clamp01(g), _clamp01(b), _clamp01(a))
+
+
+def clear_depth(ctx, d) -> None:
+    ctx.state.depth.clear = _clamp01(d)
+
+
+def clear_stencil(ctx, s) -> None:
+    ctx.state.stencil.clear = int(s)
+
+
+def clear_accum(ctx, r, g, b, a) -> None:
+    raise NotEmulatedError("glClearAccum", "glemu has no accumulation buffer")
+
+
+def depth_func(ctx, func) -> None:
+    ctx.state.depth.func = check_enum(func, _FUNCS, "depth function")
+
+
+def depth_mask(ctx, flag) -> None:
+    ctx.state.depth.mask = bool(flag)
+
+
+def color_mask(ctx, r, g, b, a) -> None:
+    ctx.state.color.color_mask = (bool(r), bool(g), bool(b), bool(a))
+
+
+def cull_face(ctx, mode) -> None:
+    ctx.state.polygon.cull_face_mode = check_enum(mode, _FACES, "cull face mode")
+
+
+def front_face(ctx, mode) -> None:
+    ctx.state.polygon.front_face = check_enum(mode, {int(E.GL_CW), int(E.GL_CCW)}, "front face")
+
+
+def polygon_mode(ctx, face, mode) -> None:
+    f = check_enum(face, _FACES, "polygon mode face")
+    m = check_enum(mode, _POLY_MODES, "polygon mode")
+    p = ctx.state.polygon
+    if f in (int(E.GL_FRONT), int(E.GL_FRONT_AND_BACK)):
+        p.mode_front = m
+    if f in (int(E.GL_BACK), int(E.GL_FRONT_AND_BACK)):
+        p.mode_back = m
+
+
+def polygon_offset(ctx, factor, units) -> None:
+    ctx.state.polygon.offset_factor = float(factor)
+    ctx.state.polygon.offset_units = float(units)
+
+
+def point_size(ctx, size) -> None:
+    if float(size) <= 0.0:
+        raise invalid_value("point size <= 0")
+    ctx.state.point.size = float(size)
+
+
+def line_width(ctx, width) -> None:
+    if float(width) <= 0.0:
+        raise invalid_value("line width <= 0")
+    ctx.state.line.width = float(width)
+
+
+def line_stipple(ctx, factor, pattern) -> None:
+    ctx.state.line.stipple_factor = min(max(int(factor), 1), 256)
+    ctx.state.line.stipple_pattern = int(pattern) & 0xFFFF
+
+
+def blend_func(ctx, src, dst) -> None:
+    s = check_enum(src, _BLEND_FACTORS, "blend source factor")
+    d = check_enum(dst, _BLEND_FACTORS - {int(E.GL_SRC_ALPHA_SATURATE)},
+                   "blend destination factor")
+    c = ctx.state.color
+    c.blend_src_rgb = c.blend_src_alpha = s
+    c.blend_dst_rgb = c.blend_dst_alpha = d
+
+
+def blend_func_separate(ctx, srgb, drgb, sa, da) -> None:
+    c = ctx.state.color
+    c.blend_src_rgb = check_enum(srgb, _BLEND_FACTORS, "blend factor")
+    c.blend_dst_rgb = check_enum(drgb, _BLEND_FACTORS, "blend factor")
+    c.blend_src_alpha = check_enum(sa, _BLEND_FACTORS, "blend factor")
+    c.blend_dst_alpha = check_enum(da, _BLEND_FACTORS, "blend factor")
+
+
+def blend_equation(ctx, mode) -> None:
+    m = check_enum(mode, _BLEND_EQ, "blend equation")
+    ctx.state.color.blend_eq_rgb = ctx.state.color.blend_eq_alpha = m
+
+
+def blend_color(ctx, r, g, b, a) -> None:
+    ctx.state.color.blend_color = (_clamp01(r), _clamp01(g), _clamp01(b), _clamp01(a))
+
+
+def alpha_func(ctx, func, ref) -> None:
+    c = ctx.state.color
+    c.alpha_func = check_enum(func, _FUNCS, "alpha function")
+    c.alpha_ref = _clamp01(ref)
+    ctx.state.fragment_serial = next_serial()
+
+
+def stencil_func(ctx, func, ref, mask) -> None:
+    s = ctx.state.stencil
+    s.func = check_enum(func, _FUNCS, "stencil function")
+    s.ref = int(ref)
+    s.value_mask = int(mask) & 0xFFFFFFFF
+
+
+def stencil_op(ctx, fail, zfail, zpass) -> None:
+    s = ctx.state.stencil
+    s.fail = check_enum(fail, _STENCIL_OPS, "stencil op")
+    s.zfail = check_enum(zfail, _STENCIL_OPS, "stencil op")
+    s.zpass = check_enum(zpass, _STENCIL_OPS, "stencil op")
+
+
+def stencil_mask(ctx, mask) -> None:
+    ctx.state.stencil.write_mask = int(mask) & 0xFFFFFFFF
+
+
+def scissor(ctx, x, y, w, h) -> None:
+    if int(w) < 0 or int(h) < 0:
+        raise invalid_value("negative scissor width or height")
+    ctx.state.scissor.box = (int(x), int(y), int(w), int(h))
+
+
+def logic_op(ctx, op) -> None:
+    ctx.state.color.logic_op = check_enum(op, _LOGIC_OPS, "logic op")
+
+
+def hint(ctx, target, mode) -> None:
+    t = check_enum(target, _HINT_TARGETS, "hint target")
+    m = check_enum(mode, _HINT_MODES, "hint mode")
+    ctx.state.hints.values[t] = m
+
+
+def draw_buffer(ctx, buf) -> None:
+    ctx.state.color.draw_buffer = check_enum(buf, _DRAW_BUFFERS, "draw buffer")
+
+
+def read_buffer(ctx, buf) -> None:
+    ctx.state.color.read_buffer = check_enum(buf, _DRAW_BUFFERS - {int(E.GL_NONE),
+                                                                   int(E.GL_FRONT_AND_BACK)},
+                                             "read buffer")
+
+
+_FOG_MODES = {int(E.GL_LINEAR), int(E.GL_EXP), int(E.GL_EXP2)}
+
+
+def fog(ctx, pname, params, scalar: bool) -> None:
+    f = ctx.state.fog
+    p = int(pname)
+    if p == int(E.GL_FOG_MODE):
+        f.mode = check_enum(int(params[0]), _FOG_MODES, "fog mode")
+    elif p == int(E.GL_FOG_DENSITY):
+        if float(params[0]) < 0:
+            raise invalid_value("negative fog density")
+        f.density = float(params[0])
+    elif p == int(E.GL_FOG_START):
+        f.start = float(params[0])
+    elif p == int(E.GL_FOG_END):
+        f.end = float(params[0])
+    elif p == int(E.GL_FOG_INDEX):
+        f.index = float(params[0])
+    elif p == int(E.GL_FOG_COLOR):
+        if scalar:
+            raise invalid_enum("glFog scalar form with GL_FOG_COLOR")
+        f.color = tuple(_clamp01(v) for v in params[:4])
+    elif p == int(E.GL_FOG_COORDINATE_SOURCE):
+        v = int(params[0])
+        if v == int(E.GL_FOG_COORDINATE):
+            raise NotEmulatedError("glFog(GL_FOG_COORDINATE_SOURCE, GL_FOG_COORDINATE)")
+        f.coord_src = check_enum(v, {int(E.GL_FRAGMENT_DEPTH)}, "fog coordinate source")
+    else:
+        raise invalid_enum(f"fog parameter 0x{p:X}")
+    ctx.state.fragment_serial = next_serial()
+
+
+def flush(ctx) -> None:
+    ctx.raw.glFlush()
+
+
+def finish(ctx) -> None:
+    ctx.raw.glFinish()

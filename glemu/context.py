@@ -1,0 +1,346 @@
+"""A glemu context: GL state, a framebuffer, and the machinery that turns calls into draws.
+
+The object API for new code::
+
+    ctx = glemu.Context(320, 240)      # headless (EGL, else OSMesa), made current
+    ... GL calls (glemu.GL) ...
+    rgba = ctx.read_pixels()           # (240, 320, 4) uint8, top row first
+    ctx.read_image().save("out.png")
+
+Legacy code uses the module-level functions of ``glemu.GL``; they act on the current context.
+"""
+from __future__ import annotations
+
+import weakref
+from typing import Any, Callable
+
+import numpy as np
+
+from glemu import _current, config
+from glemu.backends import Backend, open_headless
+from glemu.backends.rawgl import RawGL
+from glemu.error import GLError, NoContext
+from glemu.geometry import display_lists as DL
+from glemu.geometry.immediate import ImmediateRecorder
+from glemu.render.framebuffer import Framebuffer
+from glemu.render.renderer import Renderer
+from glemu.state import GLState, next_serial
+from glemu.state.lighting import Material
+
+GL_NO_ERROR = 0
+GL_INVALID_OPERATION = 0x0502
+
+#: The one immediate-mode recorder: glVertex & co. append to it, the current context drains it.
+RECORDER = ImmediateRecorder()
+
+
+class GLErrorCode(Exception):
+    """Raised inside a command to set the GL error flag to ``code``."""
+
+    def __init__(self, code: int, detail: str = "") -> None:
+        self.code = code
+        self.detail = detail
+        super().__init__(code)
+
+
+_NAN_MATERIAL = Material(DL.NAN4, DL.NAN4, DL.NAN4, DL.NAN4, float("nan"))
+_contexts: "weakref.WeakSet[Context]" = weakref.WeakSet()
+
+
+class Context:
+    """A GL 1.x context emulated on a moderngl (core profile) context."""
+
+    def __init__(self, width: int = 256, height: int = 256, *, backend: Backend | str | None = None,
+                 alpha: bool = True, depth: bool = True, stencil: bool = True, samples: int = 0,
+                 double_buffered: bool = True) -> None:
+        if backend is None or isinstance(backend, str):
+            backend = open_headless(backend)
+        self.backend = backend
+        backend.make_current()
+        self.mgl = backend.ctx
+        self.raw = RawGL(backend.get_proc_address)
+        self.framebuffer = Framebuffer(self.mgl, self.raw, width, height, alpha=alpha,
+                                       depth=depth, stencil=stencil, samples=samples)
+        self.double_buffered = double_buffered
+        self.state = GLState()
+        self.state.transform.viewport = (0, 0, int(width), int(height))
+        self.state.scissor.box = (0, 0, int(width), int(height))
+        if not double_buffered:
+            self.state.color.draw_buffer = self.state.color.read_buffer = 0x0404  # GL_FRONT
+        self.renderer = Renderer(self.mgl, self.raw, self.state)
+        self.renderer.texture_lookup = self.textures_get
+        self.error = GL_NO_ERROR
+        self.lists: dict[int, DL.DisplayList] = {}
+        self.compiling: DL.ListBuilder | None = None
+        self.list_depth = 0
+        self.textures: dict[int, Any] = {}
+        self.next_texture = 1
+        self.client = None  # glemu.geometry.client_arrays.ClientArrays, set by the API layer
+        self.attrib_stack: list = []
+        self.client_attrib_stack: list = []
+        self.frames = 0
+        self._released = False
+        self.framebuffer.bind()
+        _contexts.add(self)
+        self.make_current()
+
+    # -- current context ---------------------------------------------------------------------
+    def make_current(self) -> "Context":
+        prev = _current.ctx
+        if prev is not None and prev is not self and not prev._released:
+            prev.flush()
+        self.backend.make_current()
+        self.framebuffer.bind()
+        self.renderer.pipeline.invalidate()
+        _current.ctx = self
+        return self
+
+    def release(self) -> None:
+        """Free the GL objects; the context can no longer be used."""
+        if self._released:
+            return
+        if _current.ctx is self:
+            RECORDER.reset()
+            _current.ctx = None
+        self.backend.make_current()
+        for lst in self.lists.values():
+            lst.release()
+        self.lists.clear()
+        for tex in self.textures.values():
+            if tex.gpu is not None:
+                tex.gpu.release()
+        self.renderer.release()
+        self.framebuffer.release()
+        self._released = True
+
+    def __enter__(self) -> "Context":
+        return self.make_current()
+
+    def __exit__(self, *exc: object) -> None:
+        self.release()
+
+    @property
+    def size(self) -> tuple[int, int]:
+        return self.framebuffer.size
+
+    # -- errors (section 2.5) -------------------------------------------------------------------
+    def set_error(self, code: int, func: str = "", args: tuple = (), detail: str = "") -> None:
+        """Record GL error ``code`` and, as PyOpenGL does by default, raise it as GLError.
+
+        PyOpenGL's error check reads (and so clears) the flag after each call; glemu does the
+        same when it raises, and keeps the first error for glGetError when checking is off.
+        """
+        if config.ERROR_CHECKING:
+            raise GLError(code, result=detail or None, baseOperation=func, pyArgs=args)
+        if self.error == GL_NO_ERROR:
+            self.error = code
+
+    def take_error(self) -> int:
+        code, self.error = self.error, GL_NO_ERROR
+        return code
+
+    # -- commands --------------------------------------------------------------------------------
+    def call(self, name: str, fn: Callable, *args: Any, compiled: bool = True) -> Any:
+        """Run state command ``fn(ctx, *args)`` for GL function ``name``.
+
+        Between glBegin and glEnd it is GL_INVALID_OPERATION; while a display list is being
+        compiled it is recorded (and, for GL_COMPILE_AND_EXECUTE, run when the list ends);
+        otherwise the pending immediate-mode batch is drawn first, then ``fn`` runs.
+        Commands with ``compiled=False`` (queries, client state) always run at once.
+        """
+        if RECORDER.active:
+            return self.set_error(GL_INVALID_OPERATION, name, args,
+                                  f"{name} between glBegin and glEnd")
+        if compiled and self.compiling is not None:
+            self.close_list_chunk()
+            self.compiling.command(fn, name, args)
+            return None
+        if RECORDER.open:
+            self.flush()
+        try:
+            return fn(self, *args)
+        except GLErrorCode as e:
+            return self.set_error(e.code, name, args, e.detail)
+
+    # -- immediate mode ----------------------------------------------------------------------------
+    def begin_values(self):
+        cur = self.state.current
+        if self.compiling is not None:
+            return DL.NAN3, DL.NAN4, DL.NAN4
+        return cur.normal, cur.color, cur.texcoord
+
+    def _sync_current_from_recorder(self) -> None:
+        rec = RECORDER
+        cur = self.state.current
+        n, c, t = rec.last_normal(), rec.last_color(), rec.last_tex()
+        cur.normal, cur.texcoord = n, t
+        cur.edge_flag = rec.last_edge()
+        if c != cur.color:
+            cur.color = c
+            self.color_changed()
+
+    def color_changed(self) -> None:
+        """GL_COLOR_MATERIAL: the tracked material parameters follow the current colour."""
+        lt = self.state.lighting
+        if lt.color_material:
+            color = self.state.current.color
+            for face, attr in lt.color_material_targets():
+                setattr(lt.materials[face], attr, tuple(color))
+            lt.material_serial = next_serial()
+
+    def flush(self) -> None:
+        """Draw the pending immediate-mode batch (or, compiling, add it to the list)."""
+        rec = RECORDER
+        if not rec.open:
+            return
+        if self.compiling is not None:
+            self.close_list_chunk()
+            return
+        if not rec.runs and not rec.material_events:
+            self._sync_current_from_recorder()
+            rec.reset()
+            return
+        lt = self.state.lighting
+        vertices, materials, segments, mat_events = rec.take(lt.materials[0],
+                                                                         lt.materials[1])
+        self.renderer.draw_dynamic(vertices, materials, segments)
+        self._apply_material_events(mat_events)
+        self._sync_current_from_recorder()
+        rec.reset()
+
+    def _apply_material_events(self, events) -> None:
+        if not events:
+            return
+        lt = self.state.lighting
+        for _at, faces, attr, value in events:
+            for face in faces:
+                m = lt.materials[face]
+                setattr(m, attr, value[0] if attr == "shininess" else tuple(value))
+        lt.material_serial = next_serial()
+
+    # -- display lists -------------------------------------------------------------------------------
+    def close_list_chunk(self) -> None:
+        """Compiling: turn what the recorder holds into a geometry item and a current item."""
+        rec = RECORDER
+        builder = self.compiling
+        if builder is None or not rec.open:
+            return
+        n_, c_, t_ = rec.last_normal(), rec.last_color(), rec.last_tex()
+        has_geometry = bool(rec.runs)
+        if has_geometry:
+            vertices, materials, segments, events = rec.take(_NAN_MATERIAL,
+                                                                         _NAN_MATERIAL)
+            builder.items.append(("geometry", self._make_geometry(vertices, materials, segments)))
+            if events:
+                builder.items.append(("materials", events))
+        elif rec.material_events:
+            builder.items.append(("materials", list(rec.material_events)))
+        current = {}
+        for name, value in (("normal", n_), ("color", c_), ("texcoord", t_)):
+            if not np.isnan(value[0]):
+                current[name] = tuple(value)
+        if current:
+            builder.items.append(("current", current))
+        rec.reset()
+        rec.open = True
+        rec.base_normal, rec.base_color, rec.base_tex = DL.NAN3, DL.NAN4, DL.NAN4
+
+    def _make_geometry(self, vertices, materials, segments) -> DL.GeometryItem:
+        from glemu.render.geometry_source import StaticSource
+
+        idx_parts, segs, first = [], [], 0
+        for base, idx, edges in segments:
+            idx_parts.append(idx)
+            segs.append((base, first, len(idx), edges))
+            first += len(idx)
+        indices = np.concatenate(idx_parts) if idx_parts else np.empty(0, np.int32)
+        inherit = DL.inherited_rows(vertices)
+        filled = vertices
+        if inherit:
+            filled = vertices.copy()
+            filled[np.isnan(filled)] = 0.0
+        mat_inherit = None
+        if materials is not None:
+            mat_inherit = np.isnan(materials)
+            if not mat_inherit.any():
+                mat_inherit = None
+        source = StaticSource(self.mgl, filled, indices,
+                              np.nan_to_num(materials) if materials is not None else None)
+        return DL.GeometryItem(source, segs, vertices, inherit, materials, mat_inherit)
+
+    def execute_list(self, name: int) -> None:
+        lst = self.lists.get(name)
+        if lst is None:
+            return
+        if self.list_depth >= DL.MAX_LIST_NESTING:
+            return
+        self.list_depth += 1
+        try:
+            for kind, payload in lst.items:
+                if kind == "command":
+                    fn, fname, args = payload
+                    self.call(fname, fn, *args)
+                elif kind == "geometry":
+                    self.flush()
+                    self._draw_geometry_item(payload)
+                elif kind == "materials":
+                    self._apply_material_events(payload)
+                elif kind == "current":
+                    cur = self.state.current
+                    if "normal" in payload:
+                        cur.normal = payload["normal"]
+                    if "texcoord" in payload:
+                        cur.texcoord = payload["texcoord"]
+                    if "color" in payload:
+                        cur.color = payload["color"]
+                        self.color_changed()
+        finally:
+            self.list_depth -= 1
+
+    def _draw_geometry_item(self, item: DL.GeometryItem) -> None:
+        cur = self.state.current
+        if item.inherit:
+            filled = DL.fill_inherited(item, {"normal": cur.normal, "color": cur.color,
+                                              "texcoord": cur.texcoord})
+            if filled is not None:
+                item.source.rewrite_vertices(filled)
+        if item.material_inherit is not None:
+            lt = self.state.lighting
+            m = DL.fill_materials(item, lt.materials[0], lt.materials[1])
+            item.source.mbo.write(m.tobytes())
+            item.source.materials = m
+        self.renderer.draw_static(item.source, item.segments)
+
+    # -- textures ----------------------------------------------------------------------------------
+    def textures_get(self, name: int):
+        return self.textures.get(name)
+
+    # -- reading the frame -------------------------------------------------------------------------
+    def read_pixels(self) -> np.ndarray:
+        """The colour buffer as (height, width, 4) uint8, top row first (image order)."""
+        self.make_current() if _current.ctx is not self else self.flush()
+        w, h = self.size
+        data = self.framebuffer.read(0, 0, w, h, 0x1908, 0x1401, np.uint8, 4)
+        return np.ascontiguousarray(data[::-1])
+
+    def read_image(self):
+        """The colour buffer as a PIL image (RGBA)."""
+        from PIL import Image
+
+        return Image.fromarray(self.read_pixels(), "RGBA")
+
+    def save(self, path: str) -> None:
+        self.read_image().save(path)
+
+    def gl_error(self) -> int:
+        """The recorded GL error code (0 when none), cleared as glGetError clears it, without
+        raising."""
+        return self.take_error()
+
+
+def current() -> Context:
+    ctx = _current.ctx
+    if ctx is None:
+        raise NoContext("no current glemu context: create one with glemu.Context(...) or "
+                        "glutCreateWindow")
+    return ctx

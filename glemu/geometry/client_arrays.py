@@ -1,0 +1,145 @@
+"""Client vertex arrays (GL 2.1 specification, section 2.8) and the buffer objects they can
+point into (section 2.9, kept on the host: glemu assembles vertices itself).
+
+Pointers keep a reference to the caller's array, so data changed in place before the draw is the
+data drawn, as in GL.  Integer colours and normals are normalized as Table 2.9 says.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from glemu import _enums as E
+from glemu.geometry.vertices import COL, NRM, POS, STRIDE, TEX
+
+_DTYPES = {
+    int(E.GL_BYTE): np.int8, int(E.GL_UNSIGNED_BYTE): np.uint8, int(E.GL_SHORT): np.int16,
+    int(E.GL_UNSIGNED_SHORT): np.uint16, int(E.GL_INT): np.int32,
+    int(E.GL_UNSIGNED_INT): np.uint32, int(E.GL_FLOAT): np.float32, int(E.GL_DOUBLE): np.float64,
+}
+_NP_TO_GL = {np.dtype(v): k for k, v in _DTYPES.items()}
+
+
+@dataclass
+class ArrayPointer:
+    enabled: bool = False
+    size: int = 4
+    type: int = int(E.GL_FLOAT)
+    stride: int = 0
+    data: Any = None  # the caller's object (for glGetPointerv)
+    raw: np.ndarray | None = None  # uint8 view of its bytes
+    offset: int = 0  # byte offset (into a buffer object)
+    buffer: int = 0  # the ARRAY_BUFFER binding at the time of the pointer call
+
+    def effective_stride(self) -> int:
+        return self.stride or self.size * np.dtype(_DTYPES[self.type]).itemsize
+
+    def fetch(self, first: int, count: int, normalize: bool) -> np.ndarray:
+        """Elements first .. first+count-1 as float32 (count, size)."""
+        dt = np.dtype(_DTYPES[self.type])
+        stride = self.effective_stride()
+        raw = self.raw
+        start = self.offset + first * stride
+        need = start + (count - 1) * stride + self.size * dt.itemsize if count else start
+        if raw is None or need > raw.size:
+            raise IndexError("vertex array access beyond the end of the array")
+        view = np.ndarray((count, self.size), dtype=dt, buffer=raw, offset=start,
+                          strides=(stride, dt.itemsize))
+        out = view.astype(np.float32)
+        if normalize and dt.kind in "iu":
+            info = np.iinfo(dt)
+            if dt.kind == "u":
+                out /= float(info.max)
+            else:
+                out = (2.0 * out + 1.0) / float(2 ** (8 * dt.itemsize) - 1)
+        return out
+
+
+@dataclass
+class ClientArrays:
+    vertex: ArrayPointer = field(default_factory=lambda: ArrayPointer(size=4))
+    normal: ArrayPointer = field(default_factory=lambda: ArrayPointer(size=3))
+    color: ArrayPointer = field(default_factory=lambda: ArrayPointer(size=4))
+    texcoord: ArrayPointer = field(default_factory=lambda: ArrayPointer(size=4))
+    edge: ArrayPointer = field(default_factory=lambda: ArrayPointer(size=1,
+                                                                    type=int(E.GL_UNSIGNED_BYTE)))
+    array_buffer: int = 0
+    element_buffer: int = 0
+    #: buffer objects: name -> bytearray-backed uint8 array (None until glBufferData)
+    buffers: dict[int, Any] = field(default_factory=dict)
+    next_buffer: int = 1
+
+    def by_cap(self, cap: int) -> ArrayPointer | None:
+        return {
+            int(E.GL_VERTEX_ARRAY): self.vertex, int(E.GL_NORMAL_ARRAY): self.normal,
+            int(E.GL_COLOR_ARRAY): self.color, int(E.GL_TEXTURE_COORD_ARRAY): self.texcoord,
+            int(E.GL_EDGE_FLAG_ARRAY): self.edge,
+        }.get(int(cap))
+
+    def gather(self, first: int, count: int, normal, color, texcoord) -> np.ndarray:
+        """Vertices first .. first+count-1 in glemu's layout; disabled arrays give the values
+        passed (the current ones, or NaN when compiling a display list)."""
+        v = np.empty((count, STRIDE), dtype=np.float32)
+        vp = self.vertex.fetch(first, count, False)
+        v[:, POS] = (0.0, 0.0, 0.0, 1.0)
+        v[:, 0:vp.shape[1]] = vp
+        if self.normal.enabled:
+            v[:, NRM] = self.normal.fetch(first, count, True)
+        else:
+            v[:, NRM] = normal
+        if self.color.enabled:
+            c = self.color.fetch(first, count, True)
+            v[:, COL] = (0.0, 0.0, 0.0, 1.0)
+            v[:, 7:7 + c.shape[1]] = c
+        else:
+            v[:, COL] = color
+        if self.texcoord.enabled:
+            t = self.texcoord.fetch(first, count, False)
+            v[:, TEX] = (0.0, 0.0, 0.0, 1.0)
+            v[:, 11:11 + t.shape[1]] = t
+        else:
+            v[:, TEX] = texcoord
+        return v
+
+    def edge_flags(self, first: int, count: int) -> np.ndarray | None:
+        if not self.edge.enabled:
+            return None
+        return self.edge.fetch(first, count, False).reshape(-1) != 0
+
+
+def as_raw(data, gltype: int, size: int) -> tuple[Any, np.ndarray]:
+    """A pointer argument as (object to keep, uint8 view of its bytes).  Lists and arrays of
+    another type are converted to ``gltype`` first, as PyOpenGL does."""
+    dt = np.dtype(_DTYPES[gltype])
+    if isinstance(data, (bytes, bytearray, memoryview)):
+        arr = np.frombuffer(data, dtype=np.uint8)
+        return data, arr
+    arr = np.asarray(data)
+    if arr.dtype != dt:
+        arr = np.ascontiguousarray(arr, dtype=dt)
+    elif not arr.flags.c_contiguous:
+        arr = np.ascontiguousarray(arr)
+    return arr, arr.reshape(-1).view(np.uint8)
+
+
+def gl_type_of(arr) -> int:
+    return _NP_TO_GL.get(np.asarray(arr).dtype, int(E.GL_FLOAT))
+
+
+def _q(attr: str, field_: str):
+    return lambda c: (getattr(getattr(c.client, attr), field_),)
+
+
+ARRAY_QUERIES = {}
+for _attr, _prefix in (("vertex", "GL_VERTEX_ARRAY"), ("normal", "GL_NORMAL_ARRAY"),
+                       ("color", "GL_COLOR_ARRAY"), ("texcoord", "GL_TEXTURE_COORD_ARRAY"),
+                       ("edge", "GL_EDGE_FLAG_ARRAY")):
+    for _suffix, _field in (("_SIZE", "size"), ("_TYPE", "type"), ("_STRIDE", "stride")):
+        _name = _prefix + _suffix
+        if hasattr(E, _name):
+            ARRAY_QUERIES[int(getattr(E, _name))] = _q(_attr, _field)
+    ARRAY_QUERIES[int(getattr(E, _prefix))] = _q(_attr, "enabled")
+ARRAY_QUERIES[int(E.GL_ARRAY_BUFFER_BINDING)] = lambda c: (c.client.array_buffer,)
+ARRAY_QUERIES[int(E.GL_ELEMENT_ARRAY_BUFFER_BINDING)] = lambda c: (c.client.element_buffer,)

@@ -1,0 +1,94 @@
+"""Display lists (GL 2.1 specification, section 5.4).
+
+A list is a sequence of items: a state command with its arguments, replayed through the same
+path as a direct call (so errors are generated at execution, as the specification says); a
+geometry chunk, uploaded to the GPU once when the list is compiled and replayed as buffer draws;
+or the current attribute values the list leaves behind.
+
+Attributes a list does not set itself (a glVertex before any glColor in the list, an array that
+was disabled at compile time) take the current value at execution: such rows are compiled as NaN
+and filled in when the list is called, rewriting the buffer only when that value changed.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Callable
+
+import numpy as np
+
+from glemu.geometry.vertices import COL, MATERIAL_STRIDE, NRM, TEX
+
+NAN3 = (float("nan"),) * 3
+NAN4 = (float("nan"),) * 4
+MAX_LIST_NESTING = 64
+
+
+@dataclass
+class GeometryItem:
+    source: Any  # render.geometry_source.StaticSource
+    segments: list  # (base, first, count, edges)
+    template: np.ndarray  # vertices as compiled, NaN where inherited
+    inherit: dict  # column slice name -> bool row mask
+    material_template: np.ndarray | None = None
+    material_inherit: np.ndarray | None = None
+    filled_with: Any = None
+
+
+@dataclass
+class DisplayList:
+    items: list = field(default_factory=list)
+
+    def release(self) -> None:
+        for kind, payload in self.items:
+            if kind == "geometry":
+                payload.source.release()
+        self.items.clear()
+
+
+def inherited_rows(vertices: np.ndarray) -> dict:
+    out = {}
+    for name, sl in (("normal", NRM), ("color", COL), ("texcoord", TEX)):
+        mask = np.isnan(vertices[:, sl][:, 0])
+        if mask.any():
+            out[name] = mask
+    return out
+
+
+def fill_inherited(item: GeometryItem, current: dict[str, tuple]) -> np.ndarray | None:
+    """The vertices with inherited rows filled from ``current``; None when nothing changes."""
+    wanted = tuple(current[name] for name in sorted(item.inherit))
+    if item.filled_with == wanted:
+        return None
+    v = item.template.copy()
+    for name, mask in item.inherit.items():
+        sl = {"normal": NRM, "color": COL, "texcoord": TEX}[name]
+        v[mask, sl] = current[name]
+    item.filled_with = wanted
+    return v
+
+
+def fill_materials(item: GeometryItem, front, back) -> np.ndarray:
+    m = item.material_template.copy()
+    cur = np.empty(MATERIAL_STRIDE, np.float32)
+    for face, mat in ((0, front), (1, back)):
+        o = face * 17
+        cur[o:o + 4] = mat.ambient
+        cur[o + 4:o + 8] = mat.diffuse
+        cur[o + 8:o + 12] = mat.specular
+        cur[o + 12:o + 16] = mat.emission
+        cur[o + 16] = mat.shininess
+    nan = np.isnan(m)
+    m[nan] = np.broadcast_to(cur, m.shape)[nan]
+    return m
+
+
+@dataclass
+class ListBuilder:
+    """The list being compiled between glNewList and glEndList."""
+
+    name: int
+    mode: int
+    items: list = field(default_factory=list)
+
+    def command(self, fn: Callable, name: str, args: tuple) -> None:
+        self.items.append(("command", (fn, name, args)))

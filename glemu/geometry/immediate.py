@@ -1,0 +1,172 @@
+"""Immediate mode (GL 2.1 specification, section 2.6): glBegin / glEnd recorded into arrays.
+
+glVertex appends four floats to a flat list; glNormal, glColor, glTexCoord, glEdgeFlag and
+glMaterial inside a block record *events* (the vertex count at that moment and the value), so a
+vertex costs one list extend however many attributes are current.  When the batch is flushed (a
+state change, a query, a frame's end), the events are expanded per vertex with numpy: vertex i
+gets the value of the last event at or before it, or the value current when the batch began.
+
+Consecutive blocks drawn under the same state share one batch and one upload; blocks of
+GL_POINTS, GL_LINES, GL_TRIANGLES and GL_QUADS that follow each other even share one run.
+"""
+from __future__ import annotations
+
+from typing import Sequence
+
+import numpy as np
+
+from glemu.geometry import primitives as P
+from glemu.geometry.vertices import COL, MATERIAL_STRIDE, NRM, POS, STRIDE, TEX
+
+_MATERIAL_OFFSETS = {"ambient": 0, "diffuse": 4, "specular": 8, "emission": 12, "shininess": 16}
+
+
+def _expand(n: int, base: Sequence[float], idx: list, vals: list, width: int) -> np.ndarray:
+    """Per-vertex values from events: ``idx`` are float counts at event time (4 per vertex)."""
+    if not idx:
+        return np.asarray(base, dtype=np.float32)
+    at = np.asarray(idx, dtype=np.int64) // 4
+    values = np.asarray(vals, dtype=np.float32).reshape(-1, width)
+    # Value k applies from vertex at[k] until the next event; the base applies before at[0].
+    starts = np.concatenate(([0], at))
+    ends = np.concatenate((at, [n]))
+    counts = np.clip(ends - starts, 0, None)
+    table = np.vstack((np.asarray(base, dtype=np.float32).reshape(1, width), values))
+    return np.repeat(table, counts, axis=0)[:n]
+
+
+class ImmediateRecorder:
+    """Everything between the first glBegin of a batch and the flush that draws it."""
+
+    def __init__(self) -> None:
+        self.active = False  # inside glBegin/glEnd
+        self.open = False  # a batch is pending (since its first glBegin)
+        self.mode = 0
+        self.verts: list[float] = []
+        self.normal_idx: list[int] = []
+        self.normal_val: list[float] = []
+        self.color_idx: list[int] = []
+        self.color_val: list[float] = []
+        self.tex_idx: list[int] = []
+        self.tex_val: list[float] = []
+        self.edge_idx: list[int] = []
+        self.edge_val: list[float] = []
+        self.material_events: list[tuple[int, tuple[int, ...], str, tuple[float, ...]]] = []
+        self.runs: list[list[int]] = []  # [mode, first vertex, count]
+        self._start = 0
+        self.base_normal: tuple = (0.0, 0.0, 1.0)
+        self.base_color: tuple = (1.0, 1.0, 1.0, 1.0)
+        self.base_tex: tuple = (0.0, 0.0, 0.0, 1.0)
+        self.base_edge = True
+
+    # -- block structure -------------------------------------------------------------------
+    def begin(self, mode: int, normal, color, tex, edge: bool) -> None:
+        if not self.open:
+            self.open = True
+            self.base_normal, self.base_color, self.base_tex = normal, color, tex
+            self.base_edge = edge
+        self.active = True
+        self.mode = mode
+        self._start = len(self.verts) // 4
+
+    def end(self) -> None:
+        self.active = False
+        start = self._start
+        count = len(self.verts) // 4 - start
+        mode = self.mode
+        k = P.MERGEABLE.get(mode)
+        if k is not None:
+            count -= count % k  # drop an incomplete primitive now, so runs can be merged
+            del self.verts[(start + count) * 4:]
+            if self.runs:
+                last = self.runs[-1]
+                if last[0] == mode and last[1] + last[2] == start:
+                    last[2] += count
+                    return
+        if count:
+            self.runs.append([mode, start, count])
+
+    def has_geometry(self) -> bool:
+        return bool(self.runs)
+
+    # -- current values as the last events left them -----------------------------------------
+    def last_normal(self):
+        return tuple(self.normal_val[-3:]) if self.normal_idx else self.base_normal
+
+    def last_color(self):
+        return tuple(self.color_val[-4:]) if self.color_idx else self.base_color
+
+    def last_tex(self):
+        return tuple(self.tex_val[-4:]) if self.tex_idx else self.base_tex
+
+    def last_edge(self) -> bool:
+        return bool(self.edge_val[-1]) if self.edge_idx else self.base_edge
+
+    # -- flush ------------------------------------------------------------------------------
+    def take(self, front_material, back_material):
+        """Build the batch's arrays and reset.  Returns (vertices, materials or None, segments,
+        material events): segments is a list of (base mode, indices, polygon edge flags or
+        None); the material events are for the caller to apply to the material state."""
+        n = len(self.verts) // 4
+        vertices = np.empty((n, STRIDE), dtype=np.float32)
+        if n:
+            vertices[:, POS] = np.asarray(self.verts, dtype=np.float32).reshape(n, 4)
+            vertices[:, NRM] = _expand(n, self.base_normal, self.normal_idx, self.normal_val, 3)
+            vertices[:, COL] = _expand(n, self.base_color, self.color_idx, self.color_val, 4)
+            vertices[:, TEX] = _expand(n, self.base_tex, self.tex_idx, self.tex_val, 4)
+        materials = None
+        if self.material_events and n:
+            materials = self._expand_materials(n, front_material, back_material)
+        edge_flags = None
+        if self.edge_idx and n:
+            edge_flags = _expand(n, (1.0 if self.base_edge else 0.0,), self.edge_idx,
+                                 self.edge_val, 1).reshape(n) > 0.5
+        segments = []
+        for mode, first, count in self.runs:
+            base = P.BASE[mode]
+            idx = P.indices(mode, count) + np.int32(first)
+            edges = P.polygon_edges(mode, count)
+            if edges is not None and edge_flags is not None:
+                edges = edges & edge_flags[idx.reshape(-1, 3)]
+            if segments and segments[-1][0] == base:
+                prev = segments[-1]
+                merged_edges = None
+                if base == P.GL_TRIANGLES:
+                    merged_edges = np.vstack((prev[2], edges))
+                segments[-1] = (base, np.concatenate((prev[1], idx)), merged_edges)
+            else:
+                segments.append((base, idx, edges))
+        events = list(self.material_events)
+        self.reset()
+        return vertices, materials, segments, events
+
+    def _expand_materials(self, n: int, front, back) -> np.ndarray:
+        out = np.empty((n, MATERIAL_STRIDE), dtype=np.float32)
+        cur = np.empty(MATERIAL_STRIDE, dtype=np.float32)
+        for face, m in ((0, front), (1, back)):
+            o = face * 17
+            cur[o:o + 4] = m.ambient
+            cur[o + 4:o + 8] = m.diffuse
+            cur[o + 8:o + 12] = m.specular
+            cur[o + 12:o + 16] = m.emission
+            cur[o + 16] = m.shininess
+        pos = 0
+        for at, faces, attr, value in self.material_events:
+            v = at // 4
+            if v > pos:
+                out[pos:v] = cur
+                pos = v
+            for face in faces:
+                o = face * 17 + _MATERIAL_OFFSETS[attr]
+                cur[o:o + len(value)] = value
+        out[pos:] = cur
+        return out
+
+    def reset(self) -> None:
+        self.open = False
+        self.active = False
+        self.verts.clear()
+        for lst in (self.normal_idx, self.normal_val, self.color_idx, self.color_val,
+                    self.tex_idx, self.tex_val, self.edge_idx, self.edge_val,
+                    self.material_events, self.runs):
+            lst.clear()

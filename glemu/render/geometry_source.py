@@ -1,0 +1,110 @@
+"""Vertex data on the GPU: the streaming buffers immediate mode and client arrays write into
+every batch, and the static buffers a display list uploads once.  Each keeps the vertex arrays
+it has built per program."""
+from __future__ import annotations
+
+import moderngl
+import numpy as np
+
+from glemu.geometry.vertices import ATTRIBUTES, FORMAT, MATERIAL_ATTRIBUTES, MATERIAL_FORMAT
+
+
+class _Buffers:
+    def __init__(self, mgl: moderngl.Context) -> None:
+        self.mgl = mgl
+        self.vbo: moderngl.Buffer | None = None
+        self.mbo: moderngl.Buffer | None = None
+        self.ibo: moderngl.Buffer | None = None
+        self.ebo: moderngl.Buffer | None = None  # per-vertex edge flags (polygon mode pass)
+        self._vaos: dict[tuple, moderngl.VertexArray] = {}
+
+    def vao(self, program: moderngl.Program, *, materials: bool, edges: bool = False,
+            indexed: bool = True) -> moderngl.VertexArray:
+        key = (program.glo, materials, edges, indexed)
+        vao = self._vaos.get(key)
+        if vao is None:
+            content = [(self.vbo, FORMAT, *ATTRIBUTES)]
+            if materials and self.mbo is not None:
+                content.append((self.mbo, MATERIAL_FORMAT, *MATERIAL_ATTRIBUTES))
+            if edges and self.ebo is not None:
+                content.append((self.ebo, "1f", "in_edge"))
+            vao = self.mgl.vertex_array(program, content,
+                                        index_buffer=self.ibo if indexed else None,
+                                        index_element_size=4, skip_errors=True)
+            self._vaos[key] = vao
+        return vao
+
+    def _drop_vaos(self) -> None:
+        for vao in self._vaos.values():
+            vao.release()
+        self._vaos.clear()
+
+    def release(self) -> None:
+        self._drop_vaos()
+        for b in (self.vbo, self.mbo, self.ibo, self.ebo):
+            if b is not None:
+                b.release()
+        self.vbo = self.mbo = self.ibo = self.ebo = None
+
+
+class StreamSource(_Buffers):
+    """Buffers reused for every dynamic batch: grown when too small, orphaned and rewritten."""
+
+    def __init__(self, mgl: moderngl.Context) -> None:
+        super().__init__(mgl)
+        self.uploads = 0
+        self.has_materials = False
+
+    def _fit(self, attr: str, data: np.ndarray) -> None:
+        buf = getattr(self, attr)
+        nbytes = max(data.nbytes, 4)
+        if buf is None or buf.size < nbytes:
+            if buf is not None:
+                buf.release()
+            size = 1 << max(12, (nbytes - 1).bit_length())
+            setattr(self, attr, self.mgl.buffer(reserve=size, dynamic=True))
+            self._drop_vaos()
+            buf = getattr(self, attr)
+        else:
+            buf.orphan(buf.size)
+        buf.write(data)
+        self.uploads += 1
+
+    def upload(self, vertices: np.ndarray, indices: np.ndarray,
+               materials: np.ndarray | None = None, edges: np.ndarray | None = None) -> None:
+        self._fit("vbo", vertices)
+        self._fit("ibo", indices)
+        self.has_materials = materials is not None
+        if materials is not None:
+            self._fit("mbo", materials)
+        if edges is not None:
+            self._fit("ebo", edges)
+        # Every buffer must exist for the vertex-array cache keys to be valid.
+        if self.mbo is None:
+            self._fit("mbo", np.zeros(34, np.float32))
+        if self.ebo is None:
+            self._fit("ebo", np.zeros(1, np.float32))
+
+
+class StaticSource(_Buffers):
+    """A display list's geometry: uploaded once, replayed as buffer draws."""
+
+    def __init__(self, mgl: moderngl.Context, vertices: np.ndarray, indices: np.ndarray,
+                 materials: np.ndarray | None) -> None:
+        super().__init__(mgl)
+        self.vertices = vertices  # kept for attribute inheritance rewrites
+        self.indices = indices
+        self.materials = materials
+        self.vbo = mgl.buffer(vertices.tobytes())
+        self.ibo = mgl.buffer(indices.astype(np.int32).tobytes() or b"\0\0\0\0")
+        self.mbo = mgl.buffer(materials.tobytes()) if materials is not None else None
+        self.has_materials = materials is not None
+        self.expanded: dict = {}
+
+    def rewrite_vertices(self, vertices: np.ndarray) -> None:
+        self.vertices = vertices
+        self.vbo.write(vertices.tobytes())
+
+    def expanded_data(self, first: int, count: int, edges):
+        """(vertices, indices, materials, edges) of one segment, for the polygon-mode pass."""
+        return self.vertices, self.indices[first:first + count], self.materials, edges

@@ -1,0 +1,102 @@
+"""The fixed per-fragment pipeline state that core GL still has, applied with raw GL calls.
+
+Only what changed since the last draw is sent (``_applied`` remembers what the driver has).
+"""
+from __future__ import annotations
+
+from glemu.backends.rawgl import RawGL
+from glemu.state import GLState
+
+GL_DEPTH_TEST, GL_BLEND, GL_CULL_FACE, GL_SCISSOR_TEST = 0x0B71, 0x0BE2, 0x0B44, 0x0C11
+GL_STENCIL_TEST, GL_COLOR_LOGIC_OP, GL_POLYGON_OFFSET_FILL = 0x0B90, 0x0BF2, 0x8037
+GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT = 0x2A02, 0x2A01
+GL_LINE_SMOOTH, GL_MULTISAMPLE, GL_PROGRAM_POINT_SIZE = 0x0B20, 0x809D, 0x8642
+GL_CLIP_DISTANCE0, GL_FRONT_AND_BACK, GL_FRONT, GL_BACK = 0x3000, 0x0408, 0x0404, 0x0405
+GL_POLYGON_SMOOTH = 0x0B41
+
+
+class PipelineState:
+    def __init__(self, raw: RawGL) -> None:
+        self.raw = raw
+        self._applied: dict = {}
+        raw.glEnable(GL_PROGRAM_POINT_SIZE)
+
+    def invalidate(self) -> None:
+        """Forget what the driver has (after moderngl or another user touched the state)."""
+        self._applied.clear()
+
+    def _set(self, key, value, apply) -> None:
+        if self._applied.get(key) != value:
+            apply(value)
+            self._applied[key] = value
+
+    def _cap(self, cap: int, on: bool) -> None:
+        if self._applied.get(cap) != on:
+            (self.raw.glEnable if on else self.raw.glDisable)(cap)
+            self._applied[cap] = on
+
+    def apply(self, s: GLState, *, cull: int | None, clip_mask: int, base_mode: int) -> None:
+        """Send ``s`` for a draw.  ``cull``: the faces to cull (GL enum) or None."""
+        raw = self.raw
+        vp = s.transform.viewport
+        self._set("viewport", vp, lambda v: raw.glViewport(*v))
+        self._set("depth_range", s.transform.depth_range, lambda v: raw.glDepthRange(*v))
+        d = s.depth
+        self._cap(GL_DEPTH_TEST, d.test)
+        if d.test:
+            self._set("depth_func", d.func, raw.glDepthFunc)
+        self._set("depth_mask", d.mask, lambda v: raw.glDepthMask(1 if v else 0))
+        c = s.color
+        self._set("color_mask", c.color_mask, lambda v: raw.glColorMask(*(1 if x else 0 for x in v)))
+        self._cap(GL_BLEND, c.blend)
+        if c.blend:
+            self._set("blend_func", (c.blend_src_rgb, c.blend_dst_rgb, c.blend_src_alpha,
+                                     c.blend_dst_alpha), lambda v: raw.glBlendFuncSeparate(*v))
+            self._set("blend_eq", (c.blend_eq_rgb, c.blend_eq_alpha),
+                      lambda v: raw.glBlendEquationSeparate(*v))
+            self._set("blend_color", c.blend_color, lambda v: raw.glBlendColor(*v))
+        self._cap(GL_COLOR_LOGIC_OP, c.logic_op_enabled)
+        if c.logic_op_enabled:
+            self._set("logic_op", c.logic_op, raw.glLogicOp)
+        st = s.stencil
+        self._cap(GL_STENCIL_TEST, st.test)
+        if st.test:
+            self._set("stencil_func", (st.func, st.ref, st.value_mask & 0xFFFFFFFF),
+                      lambda v: raw.glStencilFunc(*v))
+            self._set("stencil_op", (st.fail, st.zfail, st.zpass), lambda v: raw.glStencilOp(*v))
+        self._set("stencil_mask", st.write_mask & 0xFFFFFFFF, raw.glStencilMask)
+        sc = s.scissor
+        self._cap(GL_SCISSOR_TEST, sc.test)
+        if sc.test:
+            self._set("scissor", sc.box, lambda v: raw.glScissor(*v))
+        self._cap(GL_CULL_FACE, cull is not None)
+        if cull is not None:
+            self._set("cull_mode", cull, raw.glCullFace)
+        self._set("front_face", s.polygon.front_face, raw.glFrontFace)
+        p = s.polygon
+        self._cap(GL_POLYGON_OFFSET_FILL, p.offset_fill)
+        self._cap(GL_POLYGON_OFFSET_LINE, p.offset_line)
+        self._cap(GL_POLYGON_OFFSET_POINT, p.offset_point)
+        if p.offset_fill or p.offset_line or p.offset_point:
+            self._set("offset", (p.offset_factor, p.offset_units),
+                      lambda v: raw.glPolygonOffset(*v))
+        if base_mode == 1:
+            self._set("line_width", s.line.width, raw.glLineWidth)
+            self._cap(GL_LINE_SMOOTH, s.line.smooth)
+        self._cap(GL_MULTISAMPLE, s.multisample)
+        for i in range(8):
+            self._cap(GL_CLIP_DISTANCE0 + i, bool(clip_mask >> i & 1))
+
+    def apply_clear(self, s: GLState) -> None:
+        """The state glClear honours: the masks, the scissor test and the clear values."""
+        raw = self.raw
+        c, d, st, sc = s.color, s.depth, s.stencil, s.scissor
+        self._set("color_mask", c.color_mask, lambda v: raw.glColorMask(*(1 if x else 0 for x in v)))
+        self._set("depth_mask", d.mask, lambda v: raw.glDepthMask(1 if v else 0))
+        self._set("stencil_mask", st.write_mask & 0xFFFFFFFF, raw.glStencilMask)
+        self._cap(GL_SCISSOR_TEST, sc.test)
+        if sc.test:
+            self._set("scissor", sc.box, lambda v: raw.glScissor(*v))
+        self._set("clear_color", c.clear_color, lambda v: raw.glClearColor(*v))
+        self._set("clear_depth", d.clear, raw.glClearDepth)
+        self._set("clear_stencil", st.clear, raw.glClearStencil)

@@ -1,0 +1,228 @@
+"""State -> shader variant and uniforms -> draw.  The one place glemu issues draw calls.
+
+For each batch of base primitives: build the shader key from the state, take the program from
+the cache, upload the uniform blocks whose state changed, send the per-fragment state that
+changed, and draw.  Triangles under glPolygonMode(GL_LINE / GL_POINT) go through the polygon-mode
+geometry program (shaders/polygon_mode.geom), filled faces through the ordinary one.
+"""
+from __future__ import annotations
+
+import moderngl
+import numpy as np
+
+from glemu.geometry import primitives as P
+from glemu.render import uniforms
+from glemu.render.geometry_source import StaticSource, StreamSource, _Buffers
+from glemu.render.pipeline_state import PipelineState
+from glemu.render.programs import ProgramCache
+from glemu.render.shader_key import (
+    ALPHA_CODES,
+    FLAT,
+    FOG_CODES,
+    PHONG,
+    SMOOTH,
+    TEX_ENV_CODES,
+    ShaderKey,
+)
+from glemu.render.textures import TextureManager, is_complete
+from glemu.state import GLState
+
+GL_FLAT, GL_PHONG_WIN = 0x1D00, 0x80EA
+GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
+GL_FRONT, GL_BACK, GL_FRONT_AND_BACK, GL_CCW = 0x0404, 0x0405, 0x0408, 0x0901
+_FACE_BITS = {GL_FRONT: 1, GL_BACK: 2, GL_FRONT_AND_BACK: 3}
+_CULL_FOR_KEEP = {3: None, 1: GL_BACK, 2: GL_FRONT}
+
+
+class Renderer:
+    def __init__(self, mgl: moderngl.Context, raw, state: GLState) -> None:
+        self.mgl = mgl
+        self.state = state
+        self.programs = ProgramCache(mgl)
+        self.pipeline = PipelineState(raw)
+        self.textures = TextureManager(mgl)
+        self.stream = StreamSource(mgl)
+        self.poly_stream = StreamSource(mgl)
+        self._ubo = [mgl.buffer(reserve=size, dynamic=True) for size in
+                     (uniforms.TRANSFORM_SIZE, uniforms.LIGHTING_SIZE, uniforms.FRAGMENT_SIZE)]
+        for binding, ubo in enumerate(self._ubo):
+            ubo.bind_to_uniform_block(binding)
+        self._uploaded: list = [None, None, None]
+        self.uniform_uploads = 0
+        self.draw_calls = 0
+        self.texture_lookup = None  # set by the context: name -> TextureObject
+
+    # -- keys ----------------------------------------------------------------------------------
+    def _texture_key(self):
+        st = self.state
+        unit = st.texture.units[0]
+        if not unit.enabled_2d or self.texture_lookup is None:
+            return None, None
+        tex = self.texture_lookup(unit.bound_2d)
+        if tex is None or not is_complete(tex):
+            return None, None
+        return (TEX_ENV_CODES[unit.env_mode], tex.levels[0][3]), tex
+
+    def make_key(self, per_vertex_material: bool, poly_output: int = 0,
+                 poly_faces: int = 0) -> tuple[ShaderKey, object]:
+        st = self.state
+        lt = st.lighting
+        tex_key, tex = self._texture_key()
+        clip_mask = 0
+        for i, on in enumerate(st.transform.clip_enabled):
+            if on:
+                clip_mask |= 1 << i
+        shade = SMOOTH
+        if lt.shade_model == GL_FLAT:
+            shade = FLAT
+        if lt.enabled:
+            if lt.shade_model == GL_PHONG_WIN:
+                shade = PHONG
+            key = ShaderKey(
+                lighting=True,
+                lights=tuple((L.directional, L.is_spot, L.attenuated)
+                             for L in lt.lights if L.enabled),
+                two_side=lt.two_side,
+                local_viewer=lt.local_viewer,
+                separate_specular=lt.separate_specular,
+                mirror_specular=lt.mirror_specular,
+                color_material=tuple(lt.color_material_targets()) if lt.color_material else (),
+                normalize=st.transform.normalize,
+                rescale_normal=st.transform.rescale_normal and not st.transform.normalize,
+                shade=shade,
+                per_vertex_material=per_vertex_material and shade != PHONG,
+                texture=tex_key,
+                fog=FOG_CODES[st.fog.mode] if st.fog.enabled else 0,
+                alpha_func=ALPHA_CODES.get(st.color.alpha_func, 0) if st.color.alpha_test else 0,
+                clip_mask=clip_mask,
+                poly_output=poly_output,
+                poly_faces=poly_faces,
+            )
+        else:
+            key = ShaderKey(
+                shade=shade,
+                texture=tex_key,
+                fog=FOG_CODES[st.fog.mode] if st.fog.enabled else 0,
+                alpha_func=ALPHA_CODES.get(st.color.alpha_func, 0) if st.color.alpha_test else 0,
+                clip_mask=clip_mask,
+                poly_output=poly_output,
+                poly_faces=poly_faces,
+            )
+        return key, tex
+
+    # -- uniforms ------------------------------------------------------------------------------
+    def _upload_blocks(self) -> None:
+        st = self.state
+        t = st.transform
+        tkey = (t.modelview.serial, t.projection.serial, t.texture.serial, t.clip_serial,
+                st.point.size)
+        if self._uploaded[0] != tkey:
+            self._ubo[0].write(uniforms.transform_block(st))
+            self._uploaded[0] = tkey
+            self.uniform_uploads += 1
+        if st.lighting.enabled:
+            lkey = (st.lighting.serial, st.lighting.material_serial)
+            if self._uploaded[1] != lkey:
+                self._ubo[1].write(uniforms.lighting_block(st))
+                self._uploaded[1] = lkey
+                self.uniform_uploads += 1
+        fkey = st.fragment_serial
+        if self._uploaded[2] != fkey:
+            self._ubo[2].write(uniforms.fragment_block(st))
+            self._uploaded[2] = fkey
+            self.uniform_uploads += 1
+
+    # -- drawing -------------------------------------------------------------------------------
+    def _user_cull_bits(self) -> int:
+        p = self.state.polygon
+        return _FACE_BITS[p.cull_face_mode] if p.cull_face else 0
+
+    def _program(self, per_vertex_material: bool, poly_output: int = 0, poly_faces: int = 0):
+        key, tex = self.make_key(per_vertex_material, poly_output, poly_faces)
+        prog = self.programs.get(key)
+        if tex is not None:
+            self.textures.sync(tex).use(0)
+        self._upload_blocks()
+        return key, prog
+
+    def draw_dynamic(self, vertices: np.ndarray, materials: np.ndarray | None,
+                     segments: list) -> None:
+        """Draw a batch from immediate mode or client arrays (uploaded to the stream buffers)."""
+        if not segments or not len(vertices):
+            return
+        if len(segments) == 1:
+            all_idx = segments[0][1]
+        else:
+            all_idx = np.concatenate([s[1] for s in segments])
+        self.stream.upload(vertices, np.ascontiguousarray(all_idx, dtype=np.int32), materials)
+        first = 0
+        for base, idx, edges in segments:
+            n = len(idx)
+            if n:
+                self._draw(self.stream, base, first, n, materials is not None,
+                           lambda idx=idx, edges=edges: (vertices, idx, materials, edges))
+            first += n
+
+    def draw_static(self, source: StaticSource, segments: list) -> None:
+        """Draw a display list's geometry: ``segments`` are (base, first, count, edges)."""
+        for base, first, count, edges in segments:
+            if count:
+                self._draw(source, base, first, count, source.has_materials,
+                           lambda s=source, f=first, c=count, e=edges: s.expanded_data(f, c, e))
+
+    def _draw(self, source: _Buffers, base: int, first: int, count: int,
+              has_materials: bool, expand) -> None:
+        st = self.state
+        pv_mat = has_materials and st.lighting.enabled
+        user_cull = self._user_cull_bits()
+        poly = st.polygon
+        if base == P.GL_TRIANGLES and (poly.mode_front != GL_FILL or poly.mode_back != GL_FILL):
+            self._draw_polygon_modes(source, first, count, pv_mat, user_cull, expand)
+            return
+        if base == P.GL_TRIANGLES and user_cull == 3:
+            return
+        cull = _CULL_FOR_KEEP[3 & ~user_cull] if base == P.GL_TRIANGLES and user_cull else None
+        _key, prog = self._program(pv_mat)
+        self.pipeline.apply(st, cull=cull, clip_mask=_key.clip_mask, base_mode=base)
+        source.vao(prog, materials=pv_mat).render(base, vertices=count, first=first)
+        self.draw_calls += 1
+
+    def _draw_polygon_modes(self, source, first, count, pv_mat, user_cull, expand) -> None:
+        st = self.state
+        p = st.polygon
+        keep = 3 & ~user_cull
+        faces = {GL_FILL: 0, GL_LINE: 0, GL_POINT: 0}
+        faces[p.mode_front] |= 1 & keep
+        faces[p.mode_back] |= 2 & keep
+        if faces[GL_FILL]:
+            key, prog = self._program(pv_mat)
+            self.pipeline.apply(st, cull=_CULL_FOR_KEEP[faces[GL_FILL]],
+                                clip_mask=key.clip_mask, base_mode=P.GL_TRIANGLES)
+            source.vao(prog, materials=pv_mat).render(P.GL_TRIANGLES, vertices=count, first=first)
+            self.draw_calls += 1
+        vertices = idx = None
+        for mode, output, base in ((GL_LINE, 1, P.GL_LINES), (GL_POINT, 2, P.GL_POINTS)):
+            if not faces[mode]:
+                continue
+            if vertices is None:
+                vertices, idx, materials, edges = expand()
+                if edges is None:
+                    edges = np.ones((len(idx) // 3, 3), dtype=bool)
+                corner = np.ascontiguousarray(idx, dtype=np.int64)
+                ex_v = vertices[corner]
+                ex_m = materials[corner] if (materials is not None and pv_mat) else None
+                self.poly_stream.upload(ex_v, np.arange(len(corner), dtype=np.int32), ex_m,
+                                        edges.reshape(-1).astype(np.float32))
+            key, prog = self._program(pv_mat, output, faces[mode])
+            prog["u_poly_state"].value = (1.0 if p.front_face == GL_CCW else 0.0, 0.0, 0.0, 0.0)
+            self.pipeline.apply(st, cull=None, clip_mask=key.clip_mask, base_mode=base)
+            self.poly_stream.vao(prog, materials=pv_mat, edges=True, indexed=False).render(
+                P.GL_TRIANGLES, vertices=len(idx))
+            self.draw_calls += 1
+
+    def release(self) -> None:
+        self.programs.release()
+        self.stream.release()
+        self.poly_stream.release()
+        for u in self._ubo:
+            u.release()

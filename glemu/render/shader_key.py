@@ -1,0 +1,90 @@
+"""The shader key: the facts of the GL state that change the generated program, nothing else.
+
+Modelled on Mesa's ``state_key`` (src/mesa/main/ffvertex_prog.c): it starts from nothing, maps
+enums to small codes, and leaves out what cannot matter (light kinds when lighting is off, fog
+parameters always - they are uniforms).  Colours, positions, matrices and every other continuous
+value are uniforms, never part of the key.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+# Shade model codes.
+SMOOTH, FLAT, PHONG = 0, 1, 2
+# Texture environment modes (TEX_ENV in ff.frag) and base formats (TEX_FORMAT).
+TEX_ENV_CODES = {0x1E01: 1, 0x2100: 2, 0x2101: 3, 0x0BE2: 4, 0x0104: 5}  # REPLACE MODULATE DECAL BLEND ADD
+FOG_CODES = {0x2601: 1, 0x0800: 2, 0x0801: 3}  # LINEAR, EXP, EXP2
+ALPHA_CODES = {0x0200: 1, 0x0201: 2, 0x0202: 3, 0x0203: 4, 0x0204: 5, 0x0205: 6, 0x0206: 7}
+_CM_NAMES = {"ambient": "AMBIENT", "diffuse": "DIFFUSE", "specular": "SPECULAR",
+             "emission": "EMISSION"}
+
+
+@dataclass(frozen=True)
+class ShaderKey:
+    lighting: bool = False
+    #: (directional, spot, attenuated) of each enabled light, in GL_LIGHTi order.
+    lights: tuple[tuple[bool, bool, bool], ...] = ()
+    two_side: bool = False
+    local_viewer: bool = False
+    separate_specular: bool = False
+    mirror_specular: bool = False
+    #: (face index, material attribute) pairs GL_COLOR_MATERIAL replaces.
+    color_material: tuple[tuple[int, str], ...] = ()
+    normalize: bool = False
+    rescale_normal: bool = False
+    shade: int = SMOOTH
+    per_vertex_material: bool = False
+    #: (TEX_ENV code, TEX_FORMAT code) when 2D texturing is on, else None.
+    texture: tuple[int, int] | None = None
+    fog: int = 0
+    alpha_func: int = 0
+    clip_mask: int = 0
+    #: 0: ordinary program; 1 / 2: the polygon-mode geometry program drawing lines / points.
+    poly_output: int = 0
+    #: bit 0 front faces, bit 1 back faces: which faces the polygon-mode program draws.
+    poly_faces: int = 0
+
+    def defines(self) -> dict[str, str]:
+        d: dict[str, str] = {}
+        if self.lighting:
+            d["LIGHTING"] = "1"
+            for i, (directional, spot, attenuated) in enumerate(self.lights):
+                d[f"LIGHT{i}_DIRECTIONAL"] = "true" if directional else "false"
+                d[f"LIGHT{i}_SPOT"] = "true" if spot else "false"
+                d[f"LIGHT{i}_ATTENUATED"] = "true" if attenuated else "false"
+            if self.two_side:
+                d["TWO_SIDE"] = "1"
+            if self.local_viewer:
+                d["LOCAL_VIEWER"] = "1"
+            if self.separate_specular:
+                d["SEPARATE_SPECULAR"] = "1"
+            if self.mirror_specular:
+                d["MIRROR_SPECULAR"] = "1"
+            for face, attr in self.color_material:
+                d[f"CM_{'BACK' if face else 'FRONT'}_{_CM_NAMES[attr]}"] = "1"
+            if self.normalize:
+                d["NORMALIZE"] = "1"
+            if self.rescale_normal:
+                d["RESCALE_NORMAL"] = "1"
+            if self.per_vertex_material:
+                d["PER_VERTEX_MATERIAL"] = "1"
+        d["LIGHT_COUNT"] = str(len(self.lights) if self.lighting else 0)
+        if self.shade == FLAT:
+            d["FLAT"] = "1"
+            d["SHADE"] = "flat"
+        else:
+            d["SHADE"] = "smooth"
+        if self.shade == PHONG:
+            d["PHONG"] = "1"
+        if self.texture is not None:
+            d["TEXTURE_2D"] = "1"
+            d["TEX_ENV"] = str(self.texture[0])
+            d["TEX_FORMAT"] = str(self.texture[1])
+        d["FOG_MODE"] = str(self.fog)
+        d["ALPHA_FUNC"] = str(self.alpha_func)
+        d["CLIP_PLANE_MASK"] = str(self.clip_mask)
+        if self.poly_output:
+            d["USE_GEOMETRY"] = "1"
+            d["POLY_OUTPUT"] = str(self.poly_output)
+            d["POLY_FACES"] = str(self.poly_faces)
+        return d

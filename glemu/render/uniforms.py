@@ -1,0 +1,83 @@
+"""State -> the std140 bytes of the uniform blocks in shaders/blocks.glsl.
+
+Each block is rebuilt only when the serials of the state it comes from changed since its last
+upload; a frame that repeats the previous frame's state uploads nothing it need not.
+"""
+from __future__ import annotations
+
+import math
+import struct
+
+import glm
+
+from glemu.state import GLState
+from glemu.state.lighting import Light, Material
+
+_ZERO4 = (0.0, 0.0, 0.0, 0.0)
+_F4 = struct.Struct("4f")
+_LIGHT = struct.Struct("28f")
+_MATERIAL = struct.Struct("20f")
+_IDENTITY = bytes(glm.mat4(1.0))
+TRANSFORM_SIZE = 4 * 64 + 8 * 16 + 16
+LIGHTING_SIZE = 16 + 8 * 112 + 2 * 80
+FRAGMENT_SIZE = 5 * 16
+
+
+def transform_block(state: GLState) -> bytes:
+    t = state.transform
+    mv = t.modelview.top
+    nm = glm.mat4(glm.transpose(glm.inverse(glm.mat3(mv))))
+    # GL_RESCALE_NORMAL factor (section 2.11.3): 1 / length of the third row of the inverse
+    # modelview's upper 3x3.
+    inv = glm.inverse(mv)
+    r = math.sqrt(inv[0][2] ** 2 + inv[1][2] ** 2 + inv[2][2] ** 2)
+    rescale = 1.0 / r if r > 0.0 else 1.0
+    planes = b"".join(_F4.pack(*p) for p in t.clip_planes)
+    misc = _F4.pack(rescale, state.point.size, 0.0, 0.0)
+    return b"".join((bytes(mv), bytes(t.projection.top), bytes(nm), bytes(t.texture.top),
+                     planes, misc))
+
+
+def _light_bytes(L: Light) -> bytes:
+    x, y, z, w = L.position
+    if w == 0.0:
+        pos = (*L.direction_to_light(), 0.0)
+    else:
+        pos = (x / w, y / w, z / w, 1.0)
+    sx, sy, sz = L.normalized_spot_direction
+    hx, hy, hz = L.infinite_half_vector() if w == 0.0 else (0.0, 0.0, 1.0)
+    return _LIGHT.pack(
+        *L.ambient, *L.diffuse, *L.specular, *pos,
+        sx, sy, sz, L.cos_cutoff,
+        L.constant_attenuation, L.linear_attenuation, L.quadratic_attenuation, L.spot_exponent,
+        hx, hy, hz, 0.0,
+    )
+
+
+def _material_bytes(m: Material) -> bytes:
+    return _MATERIAL.pack(*m.ambient, *m.diffuse, *m.specular, *m.emission,
+                          m.shininess, 0.0, 0.0, 0.0)
+
+
+def lighting_block(state: GLState) -> bytes:
+    lt = state.lighting
+    enabled = [L for L in lt.lights if L.enabled]
+    parts = [_F4.pack(*lt.model_ambient)]
+    parts += [_light_bytes(L) for L in enabled]
+    parts.append(b"\0" * (112 * (8 - len(enabled))))
+    parts += [_material_bytes(m) for m in lt.materials]
+    return b"".join(parts)
+
+
+def fragment_block(state: GLState, poly_front: int = 0, poly_back: int = 0) -> bytes:
+    f = state.fog
+    span = f.end - f.start
+    inv = 1.0 / span if span != 0.0 else 0.0
+    unit = state.texture.units[0]
+    return b"".join((
+        _F4.pack(*f.color),
+        _F4.pack(f.start, f.end, f.density, inv),
+        _F4.pack(state.color.alpha_ref, 0.0, 0.0, 0.0),
+        _F4.pack(*unit.env_color),
+        _F4.pack(float(poly_front), float(poly_back), 0.0, 0.0),
+    ))

@@ -1,0 +1,64 @@
+"""The GL state model: plain data, grouped as glPushAttrib groups it (GL 2.1 spec, section 6.1.14).
+
+The renderer reads it and the GL API writes it; nothing here draws.  ``serial`` numbers come from
+one process-wide counter, so a group's serial identifies its content uniquely, also after
+glPopAttrib restores an older copy.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from glemu.state.current import CurrentState
+from glemu.state.fragment import (
+    ColorBufferState,
+    DepthState,
+    FogState,
+    LineState,
+    PointState,
+    PolygonState,
+    ScissorState,
+    StencilState,
+)
+from glemu.state.lighting import LightingState
+from glemu.state.texture import TextureState
+from glemu.state.transform import TransformState
+
+from glemu.state.serial import next_serial
+
+
+@dataclass
+class HintState:
+    """GL_HINT_BIT: hints are recorded and reported; GL allows them to have no effect."""
+
+    values: dict[int, int] = field(default_factory=dict)
+
+
+@dataclass
+class ListState:
+    """GL_LIST_BIT."""
+
+    base: int = 0
+
+
+@dataclass
+class GLState:
+    transform: TransformState = field(default_factory=TransformState)
+    lighting: LightingState = field(default_factory=LightingState)
+    current: CurrentState = field(default_factory=CurrentState)
+    polygon: PolygonState = field(default_factory=PolygonState)
+    point: PointState = field(default_factory=PointState)
+    line: LineState = field(default_factory=LineState)
+    depth: DepthState = field(default_factory=DepthState)
+    stencil: StencilState = field(default_factory=StencilState)
+    color: ColorBufferState = field(default_factory=ColorBufferState)
+    scissor: ScissorState = field(default_factory=ScissorState)
+    fog: FogState = field(default_factory=FogState)
+    texture: TextureState = field(default_factory=TextureState)
+    hints: HintState = field(default_factory=HintState)
+    lists: ListState = field(default_factory=ListState)
+    multisample: bool = True
+    #: Bumped whenever per-fragment state changes (fog, alpha reference, env colour ...).
+    fragment_serial: int = 0
+
+
+__all__ = ["GLState", "next_serial"]

@@ -1,0 +1,43 @@
+// Uniform blocks shared by every glemu program.  The layout (std140) is mirrored in
+// glemu/render/uniforms.py; change both together.
+
+struct Light {
+    vec4 ambient;
+    vec4 diffuse;
+    vec4 specular;
+    vec4 position;      // eye space; w = 0 directional (xyz normalized), else dehomogenized, w = 1
+    vec4 spot;          // xyz: normalized eye-space spot direction, w: cos(cutoff)
+    vec4 attenuation;   // constant, linear, quadratic, spot exponent
+    vec4 half_vector;   // directional light + distant viewer: normalize(VP + (0,0,1))
+};
+
+struct Material {
+    vec4 ambient;
+    vec4 diffuse;
+    vec4 specular;
+    vec4 emission;
+    vec4 shininess;     // x
+};
+
+layout(std140) uniform Transform {
+    mat4 u_modelview;
+    mat4 u_projection;
+    mat4 u_normal_matrix;   // inverse transpose of the modelview's upper 3x3, in a mat4
+    mat4 u_texture_matrix;
+    vec4 u_clip_plane[8];   // eye space
+    vec4 u_transform_misc;  // x: GL_RESCALE_NORMAL factor, y: point size
+};
+
+layout(std140) uniform Lighting {
+    vec4 u_model_ambient;
+    Light u_light[8];       // the enabled lights, in GL_LIGHTi order, packed from slot 0
+    Material u_material[2]; // front, back
+};
+
+layout(std140) uniform Fragment {
+    vec4 u_fog_color;
+    vec4 u_fog;             // start, end, density, 1 / (end - start)
+    vec4 u_alpha_ref;       // x
+    vec4 u_tex_env_color;
+    vec4 u_polygon;         // x: front mode, y: back mode (0 fill, 1 line, 2 point); z: 1 if CCW
+};

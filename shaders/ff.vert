@@ -1,0 +1,103 @@
+// Vertex stage of glemu's fixed-function programs: transform (section 2.11), lighting per vertex
+// for GL_SMOOTH and GL_FLAT (section 2.14), texture matrix, fog coordinate, clip distances.
+#include "blocks.glsl"
+#include "material.glsl"
+#include "lighting.glsl"
+#include "varyings.glsl"
+
+in vec4 in_position;
+in vec3 in_normal;
+in vec4 in_color;
+in vec4 in_texcoord;
+#ifdef PER_VERTEX_MATERIAL
+in vec4 in_mat_front_ambient;
+in vec4 in_mat_front_diffuse;
+in vec4 in_mat_front_specular;
+in vec4 in_mat_front_emission;
+in float in_mat_front_shininess;
+in vec4 in_mat_back_ambient;
+in vec4 in_mat_back_diffuse;
+in vec4 in_mat_back_specular;
+in vec4 in_mat_back_emission;
+in float in_mat_back_shininess;
+#endif
+
+out Varyings { GLEMU_VARYINGS } v_out;
+#if CLIP_PLANE_MASK != 0
+out float gl_ClipDistance[8];
+#endif
+#ifdef USE_GEOMETRY
+in float in_edge;
+out float g_edge;
+#endif
+
+vec3 glemu_eye_normal() {
+    vec3 n = mat3(u_normal_matrix) * in_normal;
+#ifdef NORMALIZE
+    n = normalize(n);
+#elif defined(RESCALE_NORMAL)
+    n *= u_transform_misc.x;
+#endif
+    return n;
+}
+
+Material glemu_vertex_material(int face) {
+#ifdef PER_VERTEX_MATERIAL
+    Material m;
+    if (face == 0) {
+        m = Material(in_mat_front_ambient, in_mat_front_diffuse, in_mat_front_specular,
+                     in_mat_front_emission, vec4(in_mat_front_shininess));
+    } else {
+        m = Material(in_mat_back_ambient, in_mat_back_diffuse, in_mat_back_specular,
+                     in_mat_back_emission, vec4(in_mat_back_shininess));
+    }
+    return m;
+#else
+    return u_material[face];
+#endif
+}
+
+void main() {
+    vec4 eye = u_modelview * in_position;
+    gl_Position = u_projection * eye;
+    gl_PointSize = u_transform_misc.y;
+    vec3 P = eye.xyz / eye.w;
+    v_out.eye_pos = P;
+    v_out.facing = 1.0;
+#ifdef USE_GEOMETRY
+    g_edge = in_edge;
+#endif
+#ifdef LIGHTING
+    vec3 N = glemu_eye_normal();
+    v_out.eye_normal = N;
+#ifdef PHONG
+    v_out.front = in_color;
+    v_out.back = in_color;
+    v_out.front2 = vec4(0.0);
+    v_out.back2 = vec4(0.0);
+#else
+    Material mf = glemu_apply_color_material(glemu_vertex_material(0), false, in_color);
+    glemu_lighting(P, N, mf, v_out.front, v_out.front2);
+#ifdef TWO_SIDE
+    Material mb = glemu_apply_color_material(glemu_vertex_material(1), true, in_color);
+    glemu_lighting(P, -N, mb, v_out.back, v_out.back2);
+#else
+    v_out.back = v_out.front;
+    v_out.back2 = v_out.front2;
+#endif
+#endif
+#else
+    v_out.eye_normal = vec3(0.0, 0.0, 1.0);
+    v_out.front = clamp(in_color, 0.0, 1.0);
+    v_out.back = v_out.front;
+    v_out.front2 = vec4(0.0);
+    v_out.back2 = vec4(0.0);
+#endif
+    v_out.texcoord = u_texture_matrix * in_texcoord;
+    v_out.fogcoord = abs(eye.z);
+#if CLIP_PLANE_MASK != 0
+    for (int i = 0; i < 8; ++i) {
+        gl_ClipDistance[i] = ((CLIP_PLANE_MASK >> i) & 1) != 0 ? dot(u_clip_plane[i], eye) : 1.0;
+    }
+#endif
+}

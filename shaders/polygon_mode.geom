@@ -1,0 +1,78 @@
+// glPolygonMode(GL_LINE / GL_POINT), GL 2.1 specification section 3.5.4: each triangle of a
+// decomposed polygon is classified front or back by its window-space area (glFrontFace), culled
+// if GL_CULL_FACE says so, and drawn as its boundary edges (edge flags of the original polygon)
+// or its boundary vertices.  This program handles the faces whose mode is POLY_OUTPUT;
+// faces in GL_FILL are drawn by the ordinary path in a separate pass.
+//   POLY_OUTPUT: 1 lines, 2 points.  POLY_FACES: 1 front, 2 back, 3 both.
+#include "varyings.glsl"
+
+layout(triangles) in;
+#if POLY_OUTPUT == 1
+layout(line_strip, max_vertices = 6) out;
+#else
+layout(points, max_vertices = 3) out;
+#endif
+
+in Varyings { GLEMU_VARYINGS } v_in[];
+in float g_edge[];
+out Varyings { GLEMU_VARYINGS } v_out;
+
+uniform vec4 u_poly_state;  // x: 1 if front faces are CCW, y: cull faces (0 none, 1 front, 2 back, 3 both)
+
+#if CLIP_PLANE_MASK != 0
+in gl_PerVertex { vec4 gl_Position; float gl_PointSize; float gl_ClipDistance[8]; } gl_in[];
+out float gl_ClipDistance[8];
+#endif
+
+void emit(int i, int provoking, float facing) {
+    v_out.front = v_in[i].front;
+    v_out.back = v_in[i].back;
+    v_out.front2 = v_in[i].front2;
+    v_out.back2 = v_in[i].back2;
+#ifdef FLAT
+    v_out.front = v_in[provoking].front;
+    v_out.back = v_in[provoking].back;
+    v_out.front2 = v_in[provoking].front2;
+    v_out.back2 = v_in[provoking].back2;
+#endif
+    v_out.texcoord = v_in[i].texcoord;
+    v_out.fogcoord = v_in[i].fogcoord;
+    v_out.eye_pos = v_in[i].eye_pos;
+    v_out.eye_normal = v_in[i].eye_normal;
+    v_out.facing = facing;
+    gl_Position = gl_in[i].gl_Position;
+    gl_PointSize = gl_in[i].gl_PointSize;
+#if CLIP_PLANE_MASK != 0
+    for (int k = 0; k < 8; ++k) gl_ClipDistance[k] = gl_in[i].gl_ClipDistance[k];
+#endif
+    EmitVertex();
+}
+
+void main() {
+    vec2 a = gl_in[0].gl_Position.xy / gl_in[0].gl_Position.w;
+    vec2 b = gl_in[1].gl_Position.xy / gl_in[1].gl_Position.w;
+    vec2 c = gl_in[2].gl_Position.xy / gl_in[2].gl_Position.w;
+    float area = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+    bool front = (area > 0.0) == (u_poly_state.x > 0.5);
+    int cull = int(u_poly_state.y + 0.5);
+    if ((front && (cull & 1) != 0) || (!front && (cull & 2) != 0)) return;
+    if (front && (POLY_FACES & 1) == 0) return;
+    if (!front && (POLY_FACES & 2) == 0) return;
+    float facing = front ? 1.0 : 0.0;
+#if POLY_OUTPUT == 1
+    for (int e = 0; e < 3; ++e) {
+        if (g_edge[e] > 0.5) {
+            emit(e, 2, facing);
+            emit((e + 1) % 3, 2, facing);
+            EndPrimitive();
+        }
+    }
+#else
+    for (int e = 0; e < 3; ++e) {
+        if (g_edge[e] > 0.5) {
+            emit(e, 2, facing);
+            EndPrimitive();
+        }
+    }
+#endif
+}
