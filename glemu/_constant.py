@@ -5,7 +5,7 @@ from __future__ import annotations
 class Constant(int):
     """An ``int`` that remembers the GL name it was defined under (for error messages)."""
 
-    __slots__ = ("name",)
+    # No __slots__: CPython forbids non-empty __slots__ on int subclasses.
 
     def __new__(cls, name: str, value: int) -> "Constant":
         obj = super().__new__(cls, value)
