@@ -1,0 +1,211 @@
+"""A headless Mesa compatibility-profile GL context, for comparing glemu with the real thing.
+
+    ref = MesaReference(64, 64)
+    img = ref.render(lambda: (GL.glBegin(GL.GL_TRIANGLES), ..., GL.glEnd()))
+    # img: (64, 64, 4) uint8, top row first
+
+The context is created through EGL on Mesa's surfaceless platform (no X server needed) and
+renders into a framebuffer object with GL_RGBA8 colour and GL_DEPTH24_STENCIL8 depth/stencil
+renderbuffers.  ``render`` and ``feedback`` wrap the caller's function in
+glPushAttrib/glPushClientAttrib and matrix pushes, so calls do not leak state into each other.
+
+Import this module before anything imports ``OpenGL.GL``: PyOpenGL picks its platform (EGL) at
+first import.
+"""
+from __future__ import annotations
+
+import ctypes
+import os
+from typing import Callable, Iterable, Optional
+
+os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
+os.environ.setdefault("EGL_PLATFORM", "surfaceless")
+
+import numpy as np  # noqa: E402
+from OpenGL import EGL  # noqa: E402
+from OpenGL import GL  # noqa: E402
+from OpenGL.raw.GL.VERSION import GL_1_0 as _raw  # noqa: E402  (no per-call error checks)
+
+__all__ = ["MesaReference", "MesaUnavailable", "issue_primitives", "parse_feedback"]
+
+
+class MesaUnavailable(RuntimeError):
+    """No EGL/OpenGL context could be made (no Mesa, wrong PyOpenGL platform, ...)."""
+
+
+class MesaReference:
+    """An offscreen Mesa GL compatibility context of ``width`` x ``height`` pixels."""
+
+    def __init__(self, width: int = 64, height: int = 64):
+        if os.environ.get("PYOPENGL_PLATFORM") != "egl":
+            raise MesaUnavailable("PYOPENGL_PLATFORM must be 'egl' before OpenGL is imported")
+        self.width, self.height = int(width), int(height)
+        self._display = EGL.eglGetDisplay(EGL.EGL_DEFAULT_DISPLAY)
+        major, minor = EGL.EGLint(), EGL.EGLint()
+        if not EGL.eglInitialize(self._display, ctypes.pointer(major), ctypes.pointer(minor)):
+            raise MesaUnavailable("eglInitialize failed")
+        if not EGL.eglBindAPI(EGL.EGL_OPENGL_API):
+            raise MesaUnavailable("eglBindAPI(EGL_OPENGL_API) failed")
+        attrs = [EGL.EGL_SURFACE_TYPE, EGL.EGL_PBUFFER_BIT,
+                 EGL.EGL_RENDERABLE_TYPE, EGL.EGL_OPENGL_BIT,
+                 EGL.EGL_RED_SIZE, 8, EGL.EGL_GREEN_SIZE, 8, EGL.EGL_BLUE_SIZE, 8,
+                 EGL.EGL_NONE]
+        attr_array = (EGL.EGLint * len(attrs))(*attrs)
+        config, count = EGL.EGLConfig(), EGL.EGLint()
+        if not EGL.eglChooseConfig(self._display, attr_array, ctypes.pointer(config), 1,
+                                   ctypes.pointer(count)) or count.value < 1:
+            raise MesaUnavailable("no EGL config with EGL_PBUFFER_BIT | EGL_OPENGL_BIT")
+        self._context = EGL.eglCreateContext(self._display, config, EGL.EGL_NO_CONTEXT, None)
+        if self._context == EGL.EGL_NO_CONTEXT:
+            raise MesaUnavailable("eglCreateContext failed")
+        self.make_current()
+        self.renderer = GL.glGetString(GL.GL_RENDERER).decode()
+        self.version = GL.glGetString(GL.GL_VERSION).decode()
+        self._fbo = GL.glGenFramebuffers(1)
+        self._rbos = GL.glGenRenderbuffers(2)
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, self._fbo)
+        for rbo, fmt, attachment in ((self._rbos[0], GL.GL_RGBA8, GL.GL_COLOR_ATTACHMENT0),
+                                     (self._rbos[1], GL.GL_DEPTH24_STENCIL8,
+                                      GL.GL_DEPTH_STENCIL_ATTACHMENT)):
+            GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, rbo)
+            GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, fmt, self.width, self.height)
+            GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, attachment, GL.GL_RENDERBUFFER, rbo)
+        status = GL.glCheckFramebufferStatus(GL.GL_FRAMEBUFFER)
+        if status != GL.GL_FRAMEBUFFER_COMPLETE:
+            raise MesaUnavailable(f"framebuffer incomplete: 0x{status:x}")
+        GL.glViewport(0, 0, self.width, self.height)
+
+    # -- context ---------------------------------------------------------------------------
+    def make_current(self) -> None:
+        """Make this context current on the calling thread (it may have been replaced, e.g. by
+        a GLX context that freeglut made current)."""
+        if not EGL.eglMakeCurrent(self._display, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE,
+                                  self._context):
+            raise MesaUnavailable("eglMakeCurrent failed")
+
+    def close(self) -> None:
+        if self._context is not None:
+            EGL.eglMakeCurrent(self._display, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE,
+                               EGL.EGL_NO_CONTEXT)
+            EGL.eglDestroyContext(self._display, self._context)
+            self._context = None
+
+    def __enter__(self) -> "MesaReference":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    # -- drawing ---------------------------------------------------------------------------
+    def _isolated(self, draw_fn: Callable[[], None]) -> None:
+        GL.glPushAttrib(GL.GL_ALL_ATTRIB_BITS)
+        GL.glPushClientAttrib(GL.GL_CLIENT_ALL_ATTRIB_BITS)
+        for mode in (GL.GL_PROJECTION, GL.GL_TEXTURE, GL.GL_MODELVIEW):
+            GL.glMatrixMode(mode)
+            GL.glPushMatrix()
+            GL.glLoadIdentity()
+        try:
+            draw_fn()
+        finally:
+            for mode in (GL.GL_PROJECTION, GL.GL_TEXTURE, GL.GL_MODELVIEW):
+                GL.glMatrixMode(mode)
+                GL.glPopMatrix()
+            GL.glPopClientAttrib()
+            GL.glPopAttrib()
+            err = GL.glGetError()
+            if err != GL.GL_NO_ERROR:
+                raise RuntimeError(f"GL error 0x{err:x} while drawing")
+
+    def render(self, draw_fn: Callable[[], None],
+               clear_color=(0.0, 0.0, 0.0, 0.0)) -> np.ndarray:
+        """Clear colour and depth, call ``draw_fn`` (with fresh matrices and state), and return
+        the framebuffer as an (H, W, 4) uint8 array, top row first."""
+        self.make_current()
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, self._fbo)
+        GL.glViewport(0, 0, self.width, self.height)
+        GL.glClearColor(*clear_color)
+        GL.glClearDepth(1.0)
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT | GL.GL_STENCIL_BUFFER_BIT)
+        self._isolated(draw_fn)
+        GL.glFinish()
+        GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+        data = GL.glReadPixels(0, 0, self.width, self.height, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+        img = np.frombuffer(data, dtype=np.uint8).reshape(self.height, self.width, 4)
+        return img[::-1].copy()
+
+    def feedback(self, draw_fn: Callable[[], None], kind: int = GL.GL_4D_COLOR_TEXTURE,
+                 capacity: int = 1 << 20) -> np.ndarray:
+        """Run ``draw_fn`` in GL_FEEDBACK render mode and return the raw feedback buffer
+        (float32, tokens included; see :func:`parse_feedback`)."""
+        self.make_current()
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, self._fbo)
+        GL.glViewport(0, 0, self.width, self.height)
+        buf = (GL.GLfloat * capacity)()
+        _raw.glFeedbackBuffer(capacity, kind, buf)
+        _raw.glRenderMode(GL.GL_FEEDBACK)
+        self._isolated(draw_fn)
+        n = _raw.glRenderMode(GL.GL_RENDER)
+        if n < 0:
+            raise RuntimeError("feedback buffer overflow")
+        return np.ctypeslib.as_array(buf)[:n].copy()
+
+
+_VALUES_PER_VERTEX = {
+    GL.GL_2D: 2, GL.GL_3D: 3, GL.GL_3D_COLOR: 7, GL.GL_3D_COLOR_TEXTURE: 11,
+    GL.GL_4D_COLOR_TEXTURE: 12,
+}
+
+
+def parse_feedback(buf: np.ndarray, kind: int = GL.GL_4D_COLOR_TEXTURE
+                   ) -> list[tuple[int, np.ndarray]]:
+    """Split a feedback buffer into ``(token, vertices (k, values_per_vertex))`` records."""
+    per = _VALUES_PER_VERTEX[int(kind)]
+    out, k, n = [], 0, len(buf)
+    while k < n:
+        token = int(buf[k])
+        k += 1
+        if token == GL.GL_POLYGON_TOKEN:
+            count = int(buf[k])
+            k += 1
+        elif token in (GL.GL_LINE_TOKEN, GL.GL_LINE_RESET_TOKEN):
+            count = 2
+        elif token in (GL.GL_POINT_TOKEN, GL.GL_BITMAP_TOKEN, GL.GL_DRAW_PIXEL_TOKEN,
+                       GL.GL_COPY_PIXEL_TOKEN):
+            count = 1
+        elif token == GL.GL_PASS_THROUGH_TOKEN:
+            out.append((token, buf[k:k + 1].reshape(1, 1)))
+            k += 1
+            continue
+        else:
+            raise ValueError(f"unknown feedback token {token} at {k - 1}")
+        out.append((token, buf[k:k + count * per].reshape(count, per)))
+        k += count * per
+    return out
+
+
+def issue_primitives(prims: Iterable, normal: Optional[bool] = None,
+                     texcoord: Optional[bool] = None) -> None:
+    """Issue glemu ``Primitive``s through immediate mode (glBegin / glNormal3f / glTexCoord2f /
+    glVertex3f / glEnd), exactly as the C libraries' own immediate-mode code would.
+
+    ``normal`` / ``texcoord``: force emitting (True) or suppressing (False) the per-vertex
+    normals / texture coordinates; None emits them where the primitive has them.
+    """
+    # GL.glBegin/glEnd (not the raw ones): PyOpenGL's wrappers suspend its glGetError checks
+    # between them, where glGetError itself would be an error.
+    begin, end = GL.glBegin, GL.glEnd
+    n3, t2, v3 = _raw.glNormal3f, _raw.glTexCoord2f, _raw.glVertex3f
+    for p in prims:
+        nrm = p.normals if normal is not False else None
+        tex = p.texcoords if texcoord is not False else None
+        pos = p.positions.tolist()
+        nl = nrm.tolist() if nrm is not None else None
+        tl = tex.tolist() if tex is not None else None
+        begin(p.mode)
+        for k, v in enumerate(pos):
+            if nl is not None:
+                n3(*nl[k])
+            if tl is not None:
+                t2(*tl[k])
+            v3(*v)
+        end()
