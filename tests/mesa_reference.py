@@ -16,15 +16,14 @@ from __future__ import annotations
 
 import ctypes
 import os
-from typing import Callable, Iterable, Optional
+from collections.abc import Callable, Iterable
 
 os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
 os.environ.setdefault("EGL_PLATFORM", "surfaceless")
 
-import numpy as np  # noqa: E402
-from OpenGL import EGL  # noqa: E402
-from OpenGL import GL  # noqa: E402
-from OpenGL.raw.GL.VERSION import GL_1_0 as _raw  # noqa: E402  (no per-call error checks)
+import numpy as np
+from OpenGL import EGL, GL
+from OpenGL.raw.GL.VERSION import GL_1_0 as _raw  # no per-call error checks
 
 __all__ = ["MesaReference", "MesaUnavailable", "issue_primitives", "parse_feedback"]
 
@@ -37,8 +36,11 @@ class MesaReference:
     """An offscreen Mesa GL compatibility context of ``width`` x ``height`` pixels."""
 
     def __init__(self, width: int = 64, height: int = 64):
-        if os.environ.get("PYOPENGL_PLATFORM") != "egl":
-            raise MesaUnavailable("PYOPENGL_PLATFORM must be 'egl' before OpenGL is imported")
+        import OpenGL.platform
+
+        if "EGL" not in type(OpenGL.platform.PLATFORM).__name__:
+            raise MesaUnavailable("PyOpenGL was imported with a non-EGL platform; import "
+                                  "mesa_reference (or set PYOPENGL_PLATFORM=egl) first")
         self.width, self.height = int(width), int(height)
         self._display = EGL.eglGetDisplay(EGL.EGL_DEFAULT_DISPLAY)
         major, minor = EGL.EGLint(), EGL.EGLint()
@@ -83,6 +85,12 @@ class MesaReference:
                                   self._context):
             raise MesaUnavailable("eglMakeCurrent failed")
 
+    def release(self) -> None:
+        """Make no EGL context current on this thread.  glvnd refuses to make a GLX context
+        current while an EGL one is (BadAccess), so release before e.g. glutCreateWindow."""
+        EGL.eglMakeCurrent(self._display, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE,
+                           EGL.EGL_NO_CONTEXT)
+
     def close(self) -> None:
         if self._context is not None:
             EGL.eglMakeCurrent(self._display, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE,
@@ -90,7 +98,7 @@ class MesaReference:
             EGL.eglDestroyContext(self._display, self._context)
             self._context = None
 
-    def __enter__(self) -> "MesaReference":
+    def __enter__(self) -> MesaReference:
         return self
 
     def __exit__(self, *exc) -> None:
@@ -134,20 +142,26 @@ class MesaReference:
         return img[::-1].copy()
 
     def feedback(self, draw_fn: Callable[[], None], kind: int = GL.GL_4D_COLOR_TEXTURE,
-                 capacity: int = 1 << 20) -> np.ndarray:
+                 capacity: int = 1 << 18, max_capacity: int = 1 << 24) -> np.ndarray:
         """Run ``draw_fn`` in GL_FEEDBACK render mode and return the raw feedback buffer
-        (float32, tokens included; see :func:`parse_feedback`)."""
+        (float32, tokens included; see :func:`parse_feedback`).  On overflow the drawing is
+        repeated with a larger buffer, up to ``max_capacity`` floats."""
         self.make_current()
         GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, self._fbo)
         GL.glViewport(0, 0, self.width, self.height)
-        buf = (GL.GLfloat * capacity)()
-        _raw.glFeedbackBuffer(capacity, kind, buf)
-        _raw.glRenderMode(GL.GL_FEEDBACK)
-        self._isolated(draw_fn)
-        n = _raw.glRenderMode(GL.GL_RENDER)
-        if n < 0:
-            raise RuntimeError("feedback buffer overflow")
-        return np.ctypeslib.as_array(buf)[:n].copy()
+        while True:
+            buf = (GL.GLfloat * capacity)()
+            _raw.glFeedbackBuffer(capacity, kind, buf)
+            _raw.glRenderMode(GL.GL_FEEDBACK)
+            try:
+                self._isolated(draw_fn)
+            finally:
+                n = _raw.glRenderMode(GL.GL_RENDER)
+            if n >= 0:
+                return np.ctypeslib.as_array(buf)[:n].copy()
+            if capacity >= max_capacity:
+                raise RuntimeError(f"feedback needs more than {max_capacity} floats")
+            capacity = min(capacity * 4, max_capacity)
 
 
 _VALUES_PER_VERTEX = {
@@ -183,8 +197,8 @@ def parse_feedback(buf: np.ndarray, kind: int = GL.GL_4D_COLOR_TEXTURE
     return out
 
 
-def issue_primitives(prims: Iterable, normal: Optional[bool] = None,
-                     texcoord: Optional[bool] = None) -> None:
+def issue_primitives(prims: Iterable, normal: bool | None = None,
+                     texcoord: bool | None = None) -> None:
     """Issue glemu ``Primitive``s through immediate mode (glBegin / glNormal3f / glTexCoord2f /
     glVertex3f / glEnd), exactly as the C libraries' own immediate-mode code would.
 

@@ -16,9 +16,9 @@ Indices are GLushort in freeglut, so meshes of more than 65535 vertices wrap aro
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from fractions import Fraction
-from functools import lru_cache
-from typing import Sequence
+from functools import cache, lru_cache
 
 import numpy as np
 
@@ -34,12 +34,30 @@ from glemu.shapes.primitive import (
 )
 
 __all__ = [
-    "solid_sphere", "wire_sphere", "solid_cone", "wire_cone", "solid_cylinder",
-    "wire_cylinder", "solid_torus", "wire_torus", "solid_cube", "wire_cube",
-    "solid_dodecahedron", "wire_dodecahedron", "solid_icosahedron", "wire_icosahedron",
-    "solid_octahedron", "wire_octahedron", "solid_tetrahedron", "wire_tetrahedron",
-    "solid_rhombic_dodecahedron", "wire_rhombic_dodecahedron", "solid_sierpinski_sponge",
-    "wire_sierpinski_sponge", "solid_teapot", "wire_teapot",
+    "solid_cone",
+    "solid_cube",
+    "solid_cylinder",
+    "solid_dodecahedron",
+    "solid_icosahedron",
+    "solid_octahedron",
+    "solid_rhombic_dodecahedron",
+    "solid_sierpinski_sponge",
+    "solid_sphere",
+    "solid_teapot",
+    "solid_tetrahedron",
+    "solid_torus",
+    "wire_cone",
+    "wire_cube",
+    "wire_cylinder",
+    "wire_dodecahedron",
+    "wire_icosahedron",
+    "wire_octahedron",
+    "wire_rhombic_dodecahedron",
+    "wire_sierpinski_sponge",
+    "wire_sphere",
+    "wire_teapot",
+    "wire_tetrahedron",
+    "wire_torus",
 ]
 
 _f32 = np.float32
@@ -115,14 +133,14 @@ def _check_count(name: str, **counts: int) -> None:
 _DECOMP = {4: (0, 1, 2, 0, 2, 3), 5: (0, 1, 2, 0, 2, 4, 4, 2, 3)}
 
 
-@lru_cache(maxsize=None)
+@cache
 def _polyhedron(name: str) -> tuple[np.ndarray, np.ndarray, int]:
     """fghGenerateGeometry: per-face copies of the face's vertices with the face normal.
     Returns (verts (F*E, 3), norms (F*E, 3), edges-per-face)."""
     v = _table(getattr(D, name + "_V"))
     n = _table(getattr(D, name + "_N"))
     vi = np.array(getattr(D, name + "_VI"), dtype=np.int64)
-    faces, edges = vi.shape
+    edges = vi.shape[1]
     verts = v[vi.reshape(-1)]
     norms = np.repeat(n, edges, axis=0)
     verts.setflags(write=False)
@@ -317,7 +335,7 @@ def _cone_geometry(base: np.float32, height: np.float32, slices: int, stacks: in
         zs[k], rs[k] = z, r
         z = _f32(z + z_step)
         r = _f32(r - r_step)
-    ring = lambda rr, zz: np.stack(  # noqa: E731
+    ring = lambda rr, zz: np.stack(
         [cost * rr, sint * rr, np.full(slices, zz, _f32)], axis=-1)
     verts = [np.zeros((1, 3), _f32), ring(base, _f32(0.0))]
     norms = [np.array([[0, 0, -1]], _f32), np.tile(np.array([0, 0, -1], _f32), (slices, 1))]
@@ -365,8 +383,8 @@ def _cylinder_geometry(radius: np.float32, height: np.float32, slices: int, stac
     sint, cost = _circle_table(-slices, False)
     sint, cost = sint[:slices], cost[:slices]
     xs, ys = cost * radius, sint * radius
-    zcol = lambda zz: np.full(slices, zz, _f32)  # noqa: E731
-    const_n = lambda nz: np.tile(np.array([0, 0, nz], _f32), (slices, 1))  # noqa: E731
+    zcol = lambda zz: np.full(slices, zz, _f32)
+    const_n = lambda nz: np.tile(np.array([0, 0, nz], _f32), (slices, 1))
     side_n = np.stack([cost, sint, np.zeros(slices, _f32)], axis=-1)
     verts = [np.zeros((1, 3), _f32), np.stack([xs, ys, zcol(0.0)], axis=-1)]
     norms = [np.array([[0, 0, -1]], _f32), const_n(-1)]
@@ -461,7 +479,7 @@ _SOLID_SUBDIV = 8   # GLUT_SOLID_N_SUBDIV
 _WIRE_SUBDIV = 10   # GLUT_WIRE_N_SUBDIV
 
 
-@lru_cache(maxsize=None)
+@cache
 def _bernstein(n: int) -> tuple[np.ndarray, np.ndarray]:
     """pregenBernstein: cubic Bernstein basis and its derivative at n points, in float."""
     x = np.arange(n, dtype=_f32) / (_f32(n) - _f32(1.0))  # s / (nSubDivs - 1.f)

@@ -7,7 +7,7 @@ the *current* normal / texture coordinate at the moment that vertex was issued.
 """
 from __future__ import annotations
 
-from typing import NamedTuple, Optional
+from typing import NamedTuple
 
 import numpy as np
 
@@ -25,18 +25,18 @@ from glemu._enums import (
 )
 
 __all__ = [
-    "Primitive",
-    "concat_vertex_count",
-    "GL_POINTS",
     "GL_LINES",
     "GL_LINE_LOOP",
     "GL_LINE_STRIP",
-    "GL_TRIANGLES",
-    "GL_TRIANGLE_STRIP",
-    "GL_TRIANGLE_FAN",
+    "GL_POINTS",
+    "GL_POLYGON",
     "GL_QUADS",
     "GL_QUAD_STRIP",
-    "GL_POLYGON",
+    "GL_TRIANGLES",
+    "GL_TRIANGLE_FAN",
+    "GL_TRIANGLE_STRIP",
+    "Primitive",
+    "concat_vertex_count",
 ]
 
 
@@ -52,8 +52,8 @@ class Primitive(NamedTuple):
 
     mode: int
     positions: np.ndarray
-    normals: Optional[np.ndarray]
-    texcoords: Optional[np.ndarray]
+    normals: np.ndarray | None
+    texcoords: np.ndarray | None
 
     @property
     def count(self) -> int:

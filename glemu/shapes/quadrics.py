@@ -22,7 +22,7 @@ the GLU 1.3 specification / ``<GL/glu.h>``.
 from __future__ import annotations
 
 import math
-from typing import Optional, Sequence
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -37,22 +37,22 @@ from glemu.shapes.primitive import (
 )
 
 __all__ = [
-    "GLU_SMOOTH",
-    "GLU_FLAT",
-    "GLU_NONE",
-    "GLU_POINT",
-    "GLU_LINE",
     "GLU_FILL",
-    "GLU_SILHOUETTE",
-    "GLU_OUTSIDE",
+    "GLU_FLAT",
     "GLU_INSIDE",
     "GLU_INVALID_ENUM",
     "GLU_INVALID_VALUE",
+    "GLU_LINE",
+    "GLU_NONE",
+    "GLU_OUTSIDE",
+    "GLU_POINT",
+    "GLU_SILHOUETTE",
+    "GLU_SMOOTH",
     "QuadricError",
-    "sphere",
     "cylinder",
     "disk",
     "partial_disk",
+    "sphere",
 ]
 
 # --- GLU 1.3 tokens (glu.h) -------------------------------------------------------------------
@@ -133,7 +133,7 @@ def _stack2(s, t) -> np.ndarray:
     return np.stack([s, t], axis=-1)
 
 
-def _split(mode: int, pos: np.ndarray, nrm: Optional[np.ndarray], tex: Optional[np.ndarray]
+def _split(mode: int, pos: np.ndarray, nrm: np.ndarray | None, tex: np.ndarray | None
            ) -> list[Primitive]:
     """One Primitive per leading index of ``pos`` (shape (P, N, 3))."""
     out = []
@@ -279,8 +279,7 @@ def partial_disk(inner: float, outer: float, slices: int, loops: int, start: flo
 
     if sweep < -360.0:
         sweep = 360.0  # sic: quad.c maps sweeps below -360 to +360
-    if sweep > 360.0:
-        sweep = 360.0
+    sweep = min(sweep, 360.0)
     if sweep < 0:
         start += sweep
         sweep = -sweep
