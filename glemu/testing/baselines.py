@@ -48,6 +48,9 @@ class BaselineChecker:
     on_write: Optional[Callable[[str, Path], None]] = None
     written: List[Tuple[str, Path]] = field(default_factory=list)
 
+    def __repr__(self) -> str:
+        return f"<BaselineChecker {self.directory} update={self.update}>"
+
     def path(self, name: str) -> Path:
         """Where baseline ``name`` lives (``name`` may contain ``/`` for sub-folders)."""
         if not name or not isinstance(name, str):
