@@ -16,14 +16,15 @@ import importlib
 import json
 import math
 import sys
-from typing import Any, Callable, List, Optional, Sequence, Tuple
+from collections.abc import Sequence
+from typing import Any, Callable
 
 __all__ = ["OPTIONAL_SUBCOMMANDS", "add_compare_parser", "add_info_parser", "build_parser", "main"]
 
 SubparserAdder = Callable[[Any], None]  # takes argparse's _SubParsersAction
 
 #: (module, function) pairs registered when the module can be imported.
-OPTIONAL_SUBCOMMANDS: Tuple[Tuple[str, str], ...] = (("glemu.runner.cli_run", "add_run_parser"),)
+OPTIONAL_SUBCOMMANDS: tuple[tuple[str, str], ...] = (("glemu.runner.cli_run", "add_run_parser"),)
 
 
 def _err(command: str, message: str) -> None:
@@ -85,7 +86,12 @@ def add_compare_parser(subparsers: Any) -> None:
 
 def _cmd_compare(args: argparse.Namespace) -> int:
     from glemu.testing.compare import (
-        ImageError, SizeMismatchError, Tolerance, compare_images, diff_heatmap, load_image,
+        ImageError,
+        SizeMismatchError,
+        Tolerance,
+        compare_images,
+        diff_heatmap,
+        load_image,
         save_png,
     )
 
@@ -158,7 +164,7 @@ def _cmd_info(args: argparse.Namespace) -> int:
         return 1
     try:
         info = backends.describe()
-    except Exception as exc:  # a broken GL stack should be reported, not a traceback
+    except Exception as exc:  # noqa: BLE001 - a broken GL stack is reported, not a traceback
         _err("info", f"describing the GL backend failed: {type(exc).__name__}: {exc}")
         return 1
     if args.json:
@@ -170,10 +176,10 @@ def _cmd_info(args: argparse.Namespace) -> int:
 
 # --------------------------------------------------------------------------- parser / main
 
-BUILTIN_SUBCOMMANDS: Tuple[SubparserAdder, ...] = (add_compare_parser, add_info_parser)
+BUILTIN_SUBCOMMANDS: tuple[SubparserAdder, ...] = (add_compare_parser, add_info_parser)
 
 
-def _optional_adders() -> List[SubparserAdder]:
+def _optional_adders() -> list[SubparserAdder]:
     adders = []
     for module_name, function_name in OPTIONAL_SUBCOMMANDS:
         try:
@@ -184,7 +190,7 @@ def _optional_adders() -> List[SubparserAdder]:
             if missing and (module_name == missing or module_name.startswith(missing + ".")):
                 continue  # not written yet / not installed: no such subcommand
             print(f"glemu: warning: {module_name} could not be loaded: {exc}", file=sys.stderr)
-        except Exception as exc:  # keep the other subcommands usable
+        except Exception as exc:  # noqa: BLE001 - keep the other subcommands usable
             print(f"glemu: warning: {module_name} could not be loaded: "
                   f"{type(exc).__name__}: {exc}", file=sys.stderr)
     return adders
@@ -204,7 +210,7 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def main(argv: Optional[Sequence[str]] = None) -> int:
+def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; returns the exit status (argparse errors give 2)."""
     parser = build_parser()
     try:

@@ -353,7 +353,7 @@ def test_python_dash_m_glemu(pngs: dict) -> None:
         [str(REPO_ROOT), *filter(None, [os.environ.get("PYTHONPATH")])]))
     runs = {
         args: subprocess.run([sys.executable, "-m", "glemu", "compare", *(pngs[a] for a in args)],
-                             capture_output=True, text=True, env=env, timeout=60)
+                             capture_output=True, text=True, env=env, timeout=60, check=False)
         for args in [("a", "a2"), ("off50", "a"), ("a", "missing")]
     }
     assert [p.returncode for p in runs.values()] == [0, 1, 2]

@@ -12,7 +12,7 @@ import sys
 import textwrap
 import types
 from pathlib import Path
-from typing import Any, List
+from typing import Any, ClassVar
 
 import numpy as np
 import pytest
@@ -77,7 +77,7 @@ def baseline(pytester: pytest.Pytester, name: str, arr: np.ndarray) -> Path:
     return save_png(arr, pytester.path / "baselines" / f"{name}.png")
 
 
-def good_and_bad_baselines(pytester: pytest.Pytester) -> List[Path]:
+def good_and_bad_baselines(pytester: pytest.Pytester) -> list[Path]:
     """Baselines for GOOD_AND_BAD: all three hold ``image(100)``."""
     return [baseline(pytester, name, image(100)) for name in ("good", "bad", "tolerated")]
 
@@ -221,7 +221,7 @@ def test_worker_is_set():
 
 def test_xdist_update_baselines(inner: pytest.Pytester) -> None:
     pytest.importorskip("xdist")
-    good, bad, tolerated = good_and_bad_baselines(inner)
+    good, bad, _tolerated = good_and_bad_baselines(inner)
     good_bytes = good.read_bytes()
     write_tests(inner, GOOD_AND_BAD + """
 @pytest.mark.parametrize("i", range(4))
@@ -271,8 +271,8 @@ def test_conftest_pytest_plugins_without_entry_point(inner: pytest.Pytester) -> 
 class FakeContext:
     """Stands in for ``glemu.Context`` to test the fixture's bookkeeping without GL."""
 
-    log: List[Any] = []
-    pending: List[int] = []
+    log: ClassVar[list[Any]] = []
+    pending: ClassVar[list[int]] = []
 
     def __init__(self, width: int, height: int, backend: Any = None) -> None:
         self.width, self.height = width, height
@@ -328,8 +328,8 @@ def test_context_fixture_reports_gl_errors(inner: pytest.Pytester, fake_context:
     result = run(inner)
     result.assert_outcomes(passed=2, errors=1)
     result.stdout.fnmatch_lines([
-        "*glemu_context: GL error pending after the test: "
-        "GL_INVALID_OPERATION (0x0502), GL_INVALID_ENUM (0x0500)*",
+        ("*glemu_context: GL error pending after the test: "
+        "GL_INVALID_OPERATION (0x0502), GL_INVALID_ENUM (0x0500)*"),
     ])
     assert fake_context.log.count("release") == 2
 
@@ -361,7 +361,7 @@ def test_context_fixture_skips_without_context(inner: pytest.Pytester,
 
 
 def test_run_script_fixture(inner: pytest.Pytester, monkeypatch: pytest.MonkeyPatch) -> None:
-    calls: List[Any] = []
+    calls: list[Any] = []
 
     def run_script(path, *, frames=1, size=None, argv=(), seed=0):  # type: ignore[no-untyped-def]
         calls.append((path, frames, size, argv, seed))
@@ -406,7 +406,7 @@ def _require_real_context() -> None:
         pytest.skip(f"glemu.Context is not available yet: {exc}")
     try:
         ctx = Context(4, 4)
-    except Exception as exc:  # no usable GL backend on this machine
+    except Exception as exc:  # noqa: BLE001 - no usable GL backend on this machine
         pytest.skip(f"cannot create a glemu.Context here: {type(exc).__name__}: {exc}")
     ctx.release()
 

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path, PurePosixPath
-from typing import Callable, List, Optional, Tuple
+from typing import Callable
 
 from glemu.testing.compare import (
     ComparisonResult,
@@ -22,7 +22,7 @@ from glemu.testing.compare import (
     save_png,
 )
 
-__all__ = ["BaselineChecker", "MissingBaseline", "UPDATE_OPTION"]
+__all__ = ["UPDATE_OPTION", "BaselineChecker", "MissingBaseline"]
 
 #: The command-line flag that rewrites failing baselines (named in failure messages).
 UPDATE_OPTION = "--glemu-update-baselines"
@@ -45,8 +45,8 @@ class BaselineChecker:
     directory: Path
     artifacts_dir: Path
     update: bool = False
-    on_write: Optional[Callable[[str, Path], None]] = None
-    written: List[Tuple[str, Path]] = field(default_factory=list)
+    on_write: Callable[[str, Path], None] | None = None
+    written: list[tuple[str, Path]] = field(default_factory=list)
 
     def __repr__(self) -> str:
         return f"<BaselineChecker {self.directory} update={self.update}>"
@@ -72,8 +72,8 @@ class BaselineChecker:
         *,
         max_diff: int = 1,
         max_fraction: float = 0.0,
-        min_psnr: Optional[float] = None,
-    ) -> Optional[ComparisonResult]:
+        min_psnr: float | None = None,
+    ) -> ComparisonResult | None:
         """Assert ``image`` matches baseline ``name`` (tolerances as in :class:`Tolerance`).
 
         Returns the figures when it matches, ``None`` when the baseline was (re)written.

@@ -19,7 +19,7 @@ import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Dict, List, Optional, Tuple, Union
+from typing import Union
 
 import numpy as np
 from PIL import Image
@@ -63,7 +63,7 @@ class ImageLoadError(ImageError):
 class SizeMismatchError(ImageError):
     """The two images do not have the same width and height."""
 
-    def __init__(self, actual_size: Tuple[int, int], expected_size: Tuple[int, int]) -> None:
+    def __init__(self, actual_size: tuple[int, int], expected_size: tuple[int, int]) -> None:
         self.actual_size = actual_size
         self.expected_size = expected_size
         super().__init__(
@@ -83,15 +83,15 @@ class ImageMismatch(AssertionError):
         self,
         message: str,
         *,
-        result: Optional["ComparisonResult"] = None,
-        artifacts: Optional[Dict[str, Path]] = None,
+        result: ComparisonResult | None = None,
+        artifacts: dict[str, Path] | None = None,
     ) -> None:
         super().__init__(message)
         self.result = result
-        self.artifacts: Dict[str, Path] = dict(artifacts or {})
+        self.artifacts: dict[str, Path] = dict(artifacts or {})
 
 
-def _wxh(size: Tuple[int, int]) -> str:
+def _wxh(size: tuple[int, int]) -> str:
     return f"{size[0]}x{size[1]}"
 
 
@@ -148,7 +148,7 @@ def to_rgba(img: np.ndarray) -> np.ndarray:
     return np.concatenate([img, alpha], axis=2)
 
 
-def save_png(img: ImageLike, path: Union[str, "os.PathLike[str]"]) -> Path:
+def save_png(img: ImageLike, path: str | os.PathLike[str]) -> Path:
     """Write ``img`` as a PNG (RGB or RGBA as given), creating folders; returns the path.
 
     The file is written under a temporary name and renamed into place, so concurrent
@@ -256,7 +256,7 @@ class Tolerance:
 
     max_diff: int = 1
     max_fraction: float = 0.0
-    min_psnr: Optional[float] = None
+    min_psnr: float | None = None
 
     def __post_init__(self) -> None:
         if not 0 <= self.max_diff <= 255:
@@ -264,7 +264,7 @@ class Tolerance:
         if not 0.0 <= self.max_fraction <= 1.0:
             raise ValueError(f"max_fraction must be within 0..1, got {self.max_fraction}")
 
-    def failures(self, result: ComparisonResult) -> List[str]:
+    def failures(self, result: ComparisonResult) -> list[str]:
         """Why ``result`` is out of tolerance (an empty list when it passes)."""
         problems = []
         over = result.pixels_over(self.max_diff)
@@ -285,7 +285,7 @@ class Tolerance:
 
 # --------------------------------------------------------------------------- heat map
 
-def diff_heatmap(result: ComparisonResult, background: Optional[ImageLike] = None) -> np.ndarray:
+def diff_heatmap(result: ComparisonResult, background: ImageLike | None = None) -> np.ndarray:
     """An ``(H, W, 3)`` heat map of where and how much two images differ.
 
     Unchanged pixels show ``background`` (normally the expected image) as dim grey, for
@@ -311,7 +311,7 @@ def diff_heatmap(result: ComparisonResult, background: Optional[ImageLike] = Non
 
 # --------------------------------------------------------------------------- artifacts
 
-def resolve_artifacts_dir(artifacts_dir: Union[str, "os.PathLike[str]", None] = None) -> Path:
+def resolve_artifacts_dir(artifacts_dir: str | os.PathLike[str] | None = None) -> Path:
     """The artifacts folder: ``artifacts_dir`` if given, else ``$GLEMU_ARTIFACTS``, else
     ``./glemu-artifacts`` (made absolute against the working directory)."""
     chosen = artifacts_dir if artifacts_dir is not None else os.environ.get(ARTIFACTS_ENV)
@@ -331,11 +331,11 @@ def _write_artifacts(
     folder: Path,
     name: str,
     actual: np.ndarray,
-    expected: Optional[np.ndarray],
-    result: Optional[ComparisonResult],
-) -> Dict[str, Path]:
+    expected: np.ndarray | None,
+    result: ComparisonResult | None,
+) -> dict[str, Path]:
     stem = safe_name(name)
-    paths: Dict[str, Path] = {}
+    paths: dict[str, Path] = {}
     if expected is not None:
         paths["expected"] = save_png(expected, folder / f"{stem}-expected.png")
     paths["actual"] = save_png(actual, folder / f"{stem}-actual.png")
@@ -344,7 +344,7 @@ def _write_artifacts(
     return paths
 
 
-def _format_artifacts(paths: Dict[str, Path]) -> str:
+def _format_artifacts(paths: dict[str, Path]) -> str:
     return "\n".join(f"  {kind + ':':9} {path}" for kind, path in paths.items())
 
 
@@ -354,9 +354,9 @@ def assert_image_matches(
     *,
     max_diff: int = 1,
     max_fraction: float = 0.0,
-    min_psnr: Optional[float] = None,
-    artifacts_dir: Union[str, "os.PathLike[str]", None] = None,
-    name: Optional[str] = None,
+    min_psnr: float | None = None,
+    artifacts_dir: str | os.PathLike[str] | None = None,
+    name: str | None = None,
 ) -> ComparisonResult:
     """Assert ``image`` matches ``baseline`` within tolerance (see :class:`Tolerance`).
 

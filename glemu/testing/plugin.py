@@ -23,8 +23,9 @@ from __future__ import annotations
 
 import os
 import sys
+from collections.abc import Iterator, Sequence
 from pathlib import Path
-from typing import Any, Callable, Iterator, List, Optional, Sequence, Set, Tuple
+from typing import Any, Callable
 
 import numpy as np
 import pytest
@@ -32,7 +33,7 @@ import pytest
 from glemu.testing.baselines import BaselineChecker
 from glemu.testing.compare import resolve_artifacts_dir, safe_name
 
-DEFAULT_SIZE: Tuple[int, int] = (256, 256)
+DEFAULT_SIZE: tuple[int, int] = (256, 256)
 _PLUGIN_NAMES = ("glemu", "glemu.testing.plugin")  # entry-point name, module name
 _USER_PROPERTY = "glemu_baseline_written"
 _GL_ERRORS = {
@@ -54,9 +55,9 @@ def _guard_double_registration(pluginmanager: pytest.PytestPluginManager) -> Non
     """
     mine = pluginmanager.get_name(sys.modules[__name__])
     for alias in _PLUGIN_NAMES:
-        if alias != mine and pluginmanager.get_plugin(alias) is None:
-            if not pluginmanager.is_blocked(alias):
-                pluginmanager.set_blocked(alias)
+        taken = pluginmanager.get_plugin(alias) is not None or pluginmanager.is_blocked(alias)
+        if alias != mine and not taken:
+            pluginmanager.set_blocked(alias)
 
 
 def pytest_addoption(parser: pytest.Parser, pluginmanager: pytest.PytestPluginManager) -> None:
@@ -91,7 +92,7 @@ class _BaselineReport:
 
     def __init__(self, config: pytest.Config) -> None:
         self.config = config
-        self.written: Set[str] = set()
+        self.written: set[str] = set()
 
     def pytest_runtest_logreport(self, report: pytest.TestReport) -> None:
         for key, value in report.user_properties:
@@ -107,7 +108,7 @@ class _BaselineReport:
 
 # --------------------------------------------------------------------------- helpers
 
-def _marker_size(node: pytest.Item) -> Optional[Tuple[int, int]]:
+def _marker_size(node: pytest.Item) -> tuple[int, int] | None:
     marker = node.get_closest_marker("glemu_size")
     if marker is None:
         return None
@@ -140,7 +141,7 @@ def _artifacts_for(request: pytest.FixtureRequest) -> Path:
     return _artifacts_root(request.config) / folder
 
 
-def _drain_gl_errors(ctx: Any, limit: int = 16) -> List[int]:
+def _drain_gl_errors(ctx: Any, limit: int = 16) -> list[int]:
     errors = []
     for _ in range(limit):
         code = int(ctx.gl_error())
@@ -200,10 +201,10 @@ def glemu_run_script(request: pytest.FixtureRequest) -> Callable[..., np.ndarray
     default_size = _marker_size(request.node)
 
     def run(
-        path: "str | os.PathLike[str]",
+        path: str | os.PathLike[str],
         *,
         frames: int = 1,
-        size: Optional[Tuple[int, int]] = None,
+        size: tuple[int, int] | None = None,
         argv: Sequence[str] = (),
         seed: int = 0,
     ) -> np.ndarray:
