@@ -113,6 +113,33 @@ class Context:
         self.framebuffer.release()
         self._released = True
 
+    def reset(self) -> None:
+        """Back to the initial GL state (as a fresh context has it), keeping the compiled
+        programs: display lists, textures and client arrays are deleted too."""
+        self.make_current()
+        RECORDER.reset()
+        w, h = self.size
+        self.state = GLState()
+        self.state.transform.viewport = (0, 0, w, h)
+        self.state.scissor.box = (0, 0, w, h)
+        if not self.double_buffered:
+            self.state.color.draw_buffer = self.state.color.read_buffer = 0x0404
+        self.renderer.state = self.state
+        self.renderer._uploaded = [None, None, None]
+        self.renderer.pipeline.invalidate()
+        for lst in self.lists.values():
+            lst.release()
+        self.lists.clear()
+        for tex in self.textures.values():
+            if tex.gpu is not None:
+                tex.gpu.release()
+        self.textures.clear()
+        self.client = None
+        self.compiling = None
+        self.attrib_stack.clear()
+        self.client_attrib_stack.clear()
+        self.error = GL_NO_ERROR
+
     def __enter__(self) -> "Context":
         return self.make_current()
 

@@ -17,7 +17,6 @@ _ZERO4 = (0.0, 0.0, 0.0, 0.0)
 _F4 = struct.Struct("4f")
 _LIGHT = struct.Struct("28f")
 _MATERIAL = struct.Struct("20f")
-_IDENTITY = bytes(glm.mat4(1.0))
 TRANSFORM_SIZE = 4 * 64 + 8 * 16 + 16
 LIGHTING_SIZE = 16 + 8 * 112 + 2 * 80
 FRAGMENT_SIZE = 5 * 16
@@ -34,8 +33,9 @@ def transform_block(state: GLState) -> bytes:
     rescale = 1.0 / r if r > 0.0 else 1.0
     planes = b"".join(_F4.pack(*p) for p in t.clip_planes)
     misc = _F4.pack(rescale, state.point.size, 0.0, 0.0)
-    return b"".join((bytes(mv), bytes(t.projection.top), bytes(nm), bytes(t.texture.top),
-                     planes, misc))
+    # glm's to_bytes() is column-major, as GL wants (bytes(m) would be row-major).
+    return b"".join((mv.to_bytes(), t.projection.top.to_bytes(), nm.to_bytes(),
+                     t.texture.top.to_bytes(), planes, misc))
 
 
 def _light_bytes(L: Light) -> bytes:
