@@ -1,0 +1,1 @@
+"""glemu.GLU: the OpenGL Utility library (being built)."""
