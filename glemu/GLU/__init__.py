@@ -1,1 +1,7 @@
-"""glemu.GLU: the OpenGL Utility library (being built)."""
+"""glemu.GLU: the OpenGL Utility library, with PyOpenGL's names (``from OpenGL.GLU import *``).
+
+Matrix helpers, project/unproject, quadrics (geometry identical to libGLU's), mipmaps.
+"""
+from glemu._submodules import star_import
+
+star_import(globals(), "glemu.GLU", ("_constants", "_matrix", "_quadrics", "_errors", "_mipmap"))
