@@ -91,7 +91,7 @@ class Context:
             prev.flush()
         self.backend.make_current()
         self.framebuffer.bind()
-        self.renderer.pipeline.invalidate()
+        self.renderer.activate()
         _current.ctx = self
         return self
 

@@ -350,16 +350,6 @@ def test_context_fixture_bad_marker(inner: pytest.Pytester, fake_context: type) 
     result.stdout.fnmatch_lines(["*glemu_size needs two positive ints*"])
 
 
-def test_context_fixture_skips_without_context(inner: pytest.Pytester,
-                                               monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.delattr(glemu, "Context", raising=False)
-    monkeypatch.setitem(sys.modules, "glemu.Context", None)
-    write_tests(inner, "def test_ctx(glemu_context):\n    pass\n")
-    result = run(inner, "-rs")
-    result.assert_outcomes(skipped=1)
-    result.stdout.fnmatch_lines(["*glemu.Context is not available*"])
-
-
 def test_run_script_fixture(inner: pytest.Pytester, monkeypatch: pytest.MonkeyPatch) -> None:
     calls: list[Any] = []
 

@@ -14,6 +14,10 @@ from glemu.error import BackendUnavailable
 
 _tried: list[tuple[str, str | None]] = []
 _last_backend: Backend | None = None
+#: One headless GL context per backend kind, shared by every glemu.Context of the process.
+#: (EGL displays are per-process singletons: terminating one context's display on release
+#: would take the others with it, and sharing also lets all contexts share compiled programs.)
+_shared: dict[str, Backend] = {}
 
 
 def _factories() -> dict[str, Callable[[], Backend]]:
@@ -35,6 +39,9 @@ def open_headless(name: str | None = None) -> Backend:
     order = [choice] if choice else ["egl", "osmesa"]
     errors = []
     for i, key in enumerate(order):
+        if key in _shared:
+            _last_backend = _shared[key]
+            return _shared[key]
         try:
             backend = factories[key]()
         except Exception as exc:  # noqa: BLE001 - each failure is reported below
@@ -49,6 +56,7 @@ def open_headless(name: str | None = None) -> Backend:
                 stacklevel=3,
             )
         _last_backend = backend
+        _shared[key] = backend
         return backend
     raise BackendUnavailable(
         "no headless OpenGL backend could start. Tried:\n"

@@ -64,6 +64,18 @@ class ShaderCompileError(RuntimeError):
     pass
 
 
+_caches: dict[int, "ProgramCache"] = {}
+
+
+def program_cache(ctx: moderngl.Context) -> "ProgramCache":
+    """The cache of ``ctx``'s GL context (shared by every glemu context drawing through it)."""
+    key = id(ctx)
+    cache = _caches.get(key)
+    if cache is None or cache.ctx is not ctx:
+        cache = _caches[key] = ProgramCache(ctx)
+    return cache
+
+
 class ProgramCache:
     """One moderngl program per shader key, built on a miss.  ``compilations`` counts builds."""
 

@@ -14,7 +14,7 @@ from glemu.geometry import primitives as P
 from glemu.render import uniforms
 from glemu.render.geometry_source import StaticSource, StreamSource, _Buffers
 from glemu.render.pipeline_state import PipelineState
-from glemu.render.programs import ProgramCache
+from glemu.render.programs import program_cache
 from glemu.render.shader_key import (
     ALPHA_CODES,
     FLAT,
@@ -38,19 +38,25 @@ class Renderer:
     def __init__(self, mgl: moderngl.Context, raw, state: GLState) -> None:
         self.mgl = mgl
         self.state = state
-        self.programs = ProgramCache(mgl)
+        self.programs = program_cache(mgl)
         self.pipeline = PipelineState(raw)
         self.textures = TextureManager(mgl)
         self.stream = StreamSource(mgl)
         self.poly_stream = StreamSource(mgl)
         self._ubo = [mgl.buffer(reserve=size, dynamic=True) for size in
                      (uniforms.TRANSFORM_SIZE, uniforms.LIGHTING_SIZE, uniforms.FRAGMENT_SIZE)]
-        for binding, ubo in enumerate(self._ubo):
-            ubo.bind_to_uniform_block(binding)
+        self.activate()
         self._uploaded: list = [None, None, None]
         self.uniform_uploads = 0
         self.draw_calls = 0
         self.texture_lookup = None  # set by the context: name -> TextureObject
+
+    def activate(self) -> None:
+        """Bind this renderer's uniform buffers (several glemu contexts can share one GL
+        context) and forget the per-fragment state the driver had."""
+        for binding, ubo in enumerate(self._ubo):
+            ubo.bind_to_uniform_block(binding)
+        self.pipeline.invalidate()
 
     # -- keys ----------------------------------------------------------------------------------
     def _texture_key(self):
@@ -221,7 +227,6 @@ class Renderer:
             self.draw_calls += 1
 
     def release(self) -> None:
-        self.programs.release()
         self.stream.release()
         self.poly_stream.release()
         for u in self._ubo:
