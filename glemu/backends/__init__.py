@@ -38,18 +38,17 @@ def open_headless(name: str | None = None) -> Backend:
         )
     order = [choice] if choice else ["egl", "osmesa"]
     errors = []
-    for i, key in enumerate(order):
-        if key in _shared:
-            _last_backend = _shared[key]
-            return _shared[key]
-        try:
-            backend = factories[key]()
-        except Exception as exc:  # noqa: BLE001 - each failure is reported below
-            _tried.append((key, f"{type(exc).__name__}: {exc}"))
-            errors.append(f"  {key}: {type(exc).__name__}: {exc}")
-            continue
-        _tried.append((key, None))
-        if i > 0 and not choice:
+    for key in order:
+        backend = _shared.get(key)
+        if backend is None:
+            try:
+                backend = factories[key]()
+            except Exception as exc:  # noqa: BLE001 - each failure is reported below
+                _tried.append((key, f"{type(exc).__name__}: {exc}"))
+                errors.append(f"  {key}: {type(exc).__name__}: {exc}")
+                continue
+            _tried.append((key, None))
+        if errors and not choice:
             warnings.warn(
                 f"glemu: EGL could not start, using {key} instead:\n" + "\n".join(errors),
                 RuntimeWarning,
