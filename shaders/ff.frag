@@ -57,18 +57,40 @@ vec4 glemu_texture_env(vec4 cf, vec4 t) {
 }
 #endif
 
+#if defined(LIGHTING) && defined(PHONG)
+// The material of the face being lit: the interpolated per-vertex material (glMaterial between
+// glBegin and glEnd) or the uniform one.
+Material glemu_fragment_material(bool back) {
+#ifdef PER_VERTEX_MATERIAL
+#ifdef TWO_SIDE
+    if (back) {
+        return Material(v_in.mat_back[0], v_in.mat_back[1], v_in.mat_back[2], v_in.mat_back[3],
+                        vec4(v_in.mat_back_shininess));
+    }
+#endif
+    return Material(v_in.mat_front[0], v_in.mat_front[1], v_in.mat_front[2], v_in.mat_front[3],
+                    vec4(v_in.mat_front_shininess));
+#else
+    return u_material[back ? 1 : 0];
+#endif
+}
+#endif
+
 void main() {
     bool front = glemu_front_facing();
     vec4 primary;
     vec4 secondary = vec4(0.0);
 #if defined(LIGHTING) && defined(PHONG)
+    // The interpolated normal is renormalized per fragment, whatever GL_NORMALIZE says: an
+    // interpolated unit normal is shorter than 1 between vertices, and the per-pixel equation
+    // needs a unit normal to give the highlight its shape (GL_NORMALIZE / GL_RESCALE_NORMAL
+    // still act per vertex, before the interpolation).
     vec3 N = normalize(v_in.eye_normal);
-    Material m = u_material[0];
 #ifdef TWO_SIDE
-    if (!front) { N = -N; m = u_material[1]; }
-    m = glemu_apply_color_material(m, !front, v_in.front);
+    if (!front) N = -N;
+    Material m = glemu_apply_color_material(glemu_fragment_material(!front), !front, v_in.front);
 #else
-    m = glemu_apply_color_material(m, false, v_in.front);
+    Material m = glemu_apply_color_material(glemu_fragment_material(false), false, v_in.front);
 #endif
     glemu_lighting(v_in.eye_pos, N, m, primary, secondary);
 #else

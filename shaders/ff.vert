@@ -75,6 +75,16 @@ void main() {
     v_out.back = in_color;
     v_out.front2 = vec4(0.0);
     v_out.back2 = vec4(0.0);
+#ifdef PER_VERTEX_MATERIAL
+    Material pf = glemu_vertex_material(0);
+    v_out.mat_front = vec4[4](pf.ambient, pf.diffuse, pf.specular, pf.emission);
+    v_out.mat_front_shininess = pf.shininess.x;
+#ifdef TWO_SIDE
+    Material pb = glemu_vertex_material(1);
+    v_out.mat_back = vec4[4](pb.ambient, pb.diffuse, pb.specular, pb.emission);
+    v_out.mat_back_shininess = pb.shininess.x;
+#endif
+#endif
 #else
     Material mf = glemu_apply_color_material(glemu_vertex_material(0), false, in_color);
     glemu_lighting(P, N, mf, v_out.front, v_out.front2);

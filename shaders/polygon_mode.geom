@@ -40,6 +40,14 @@ void emit(int i, int provoking, float facing) {
     v_out.eye_pos = v_in[i].eye_pos;
     v_out.eye_normal = v_in[i].eye_normal;
     v_out.facing = facing;
+#if defined(PHONG) && defined(PER_VERTEX_MATERIAL)
+    v_out.mat_front = v_in[i].mat_front;
+    v_out.mat_front_shininess = v_in[i].mat_front_shininess;
+#ifdef TWO_SIDE
+    v_out.mat_back = v_in[i].mat_back;
+    v_out.mat_back_shininess = v_in[i].mat_back_shininess;
+#endif
+#endif
     gl_Position = gl_in[i].gl_Position;
     gl_PointSize = gl_in[i].gl_PointSize;
 #if CLIP_PLANE_MASK != 0

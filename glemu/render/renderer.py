@@ -90,7 +90,7 @@ class Renderer:
                 normalize=st.transform.normalize,
                 rescale_normal=st.transform.rescale_normal and not st.transform.normalize,
                 shade=shade,
-                per_vertex_material=per_vertex_material and shade != PHONG,
+                per_vertex_material=per_vertex_material,
                 texture=tex_key,
                 fog=FOG_CODES[st.fog.mode] if st.fog.enabled else 0,
                 alpha_func=ALPHA_CODES.get(st.color.alpha_func, 0) if st.color.alpha_test else 0,
