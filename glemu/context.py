@@ -196,15 +196,22 @@ class Context:
             return DL.NAN3, DL.NAN4, DL.NAN4
         return cur.normal, cur.color, cur.texcoord
 
-    def _sync_current_from_recorder(self) -> None:
-        rec = RECORDER
+    def _sync_current_from_recorder(self, last=None) -> None:
+        """Section 2.7: the current normal, colour, texture coordinates and edge flag are what
+        the batch's last calls left.  ``last``: those values, read before ``rec.take()``
+        (which resets the recorder, and with it what ``last_*`` report)."""
         cur = self.state.current
-        n, c, t = rec.last_normal(), rec.last_color(), rec.last_tex()
+        n, c, t, e = last if last is not None else self._recorder_last()
         cur.normal, cur.texcoord = n, t
-        cur.edge_flag = rec.last_edge()
+        cur.edge_flag = e
         if c != cur.color:
             cur.color = c
             self.color_changed()
+
+    @staticmethod
+    def _recorder_last():
+        rec = RECORDER
+        return rec.last_normal(), rec.last_color(), rec.last_tex(), rec.last_edge()
 
     def color_changed(self) -> None:
         """GL_COLOR_MATERIAL: the tracked material parameters follow the current colour."""
@@ -228,11 +235,12 @@ class Context:
             rec.reset()
             return
         lt = self.state.lighting
+        last = self._recorder_last()
         vertices, materials, segments, mat_events = rec.take(lt.materials[0],
                                                                          lt.materials[1])
         self.renderer.draw_dynamic(vertices, materials, segments)
         self._apply_material_events(mat_events)
-        self._sync_current_from_recorder()
+        self._sync_current_from_recorder(last)
         rec.reset()
 
     def _apply_material_events(self, events) -> None:
