@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import glm
+import numpy as np
 
 from glemu import _enums as E
 from glemu.commands.errors import check_enum, invalid_enum, invalid_value
@@ -31,6 +32,12 @@ _CM_MODES = {int(E.GL_EMISSION), int(E.GL_AMBIENT), int(E.GL_DIFFUSE), int(E.GL_
 _SHADE = {int(E.GL_FLAT), int(E.GL_SMOOTH), int(E.GL_PHONG_WIN)}
 
 
+def _f32(values) -> tuple[float, ...]:
+    """GL keeps these parameters in single precision: store what GL stores, so that queries
+    (glGetMaterialiv's integer mapping in particular) give what a GL implementation gives."""
+    return tuple(float(v) for v in np.asarray(values, dtype=np.float32))
+
+
 def _light_index(light: int) -> int:
     i = int(light) - int(E.GL_LIGHT0)
     if not 0 <= i < 8:
@@ -46,7 +53,7 @@ def light(ctx, light: int, pname: int, params: tuple, scalar: bool) -> None:
     if scalar and p not in _SCALAR_LIGHT:
         raise invalid_enum(f"glLight scalar form with vector parameter 0x{p:X}")
     if p in _COLOR_PNAMES:
-        setattr(L, _COLOR_PNAMES[p], tuple(float(v) for v in params[:4]))
+        setattr(L, _COLOR_PNAMES[p], _f32(params[:4]))
     elif p == int(E.GL_POSITION):
         v = ctx.state.transform.modelview.top * glm.vec4(*[float(x) for x in params[:4]])
         L.position = (v.x, v.y, v.z, v.w)
@@ -54,18 +61,18 @@ def light(ctx, light: int, pname: int, params: tuple, scalar: bool) -> None:
         v = glm.mat3(ctx.state.transform.modelview.top) * glm.vec3(*[float(x) for x in params[:3]])
         L.spot_direction = (v.x, v.y, v.z)
     elif p == int(E.GL_SPOT_EXPONENT):
-        x = float(params[0])
+        x = _f32(params[:1])[0]
         if not 0.0 <= x <= 128.0:
             raise invalid_value("GL_SPOT_EXPONENT outside [0, 128]")
         L.spot_exponent = x
     elif p == int(E.GL_SPOT_CUTOFF):
-        x = float(params[0])
+        x = _f32(params[:1])[0]
         if not (0.0 <= x <= 90.0 or x == 180.0):
             raise invalid_value("GL_SPOT_CUTOFF outside [0, 90] and not 180")
         L.spot_cutoff = x
     elif p in (int(E.GL_CONSTANT_ATTENUATION), int(E.GL_LINEAR_ATTENUATION),
                int(E.GL_QUADRATIC_ATTENUATION)):
-        x = float(params[0])
+        x = _f32(params[:1])[0]
         if x < 0.0:
             raise invalid_value("negative attenuation")
         name = {int(E.GL_CONSTANT_ATTENUATION): "constant_attenuation",
@@ -104,13 +111,13 @@ def material_check(face: int, pname: int, params: tuple, scalar: bool):
     if scalar and p != int(E.GL_SHININESS):
         raise invalid_enum(f"glMaterial scalar form with vector parameter 0x{p:X}")
     if p == int(E.GL_SHININESS):
-        x = float(params[0])
+        x = _f32(params[:1])[0]
         if not 0.0 <= x <= 128.0:
             raise invalid_value("GL_SHININESS outside [0, 128]")
         return _FACES[f], ("shininess",), (x,)
     if p == int(E.GL_COLOR_INDEXES):
         return _FACES[f], (), ()
-    return _FACES[f], _MATERIAL_PNAMES[p], tuple(float(v) for v in params[:4])
+    return _FACES[f], _MATERIAL_PNAMES[p], _f32(params[:4])
 
 
 def _untracked(ctx, faces, attrs):
@@ -165,7 +172,7 @@ def light_model(ctx, pname: int, params: tuple, scalar: bool) -> None:
     if p == int(E.GL_LIGHT_MODEL_AMBIENT):
         if scalar:
             raise invalid_enum("glLightModel scalar form with GL_LIGHT_MODEL_AMBIENT")
-        lt.model_ambient = tuple(float(v) for v in params[:4])
+        lt.model_ambient = _f32(params[:4])
     elif p == int(E.GL_LIGHT_MODEL_LOCAL_VIEWER):
         lt.local_viewer = float(params[0]) != 0.0
     elif p == int(E.GL_LIGHT_MODEL_TWO_SIDE):
