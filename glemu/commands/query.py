@@ -11,6 +11,7 @@ from typing import Callable
 import glm
 
 from glemu import _enums as E
+from glemu import extensions as X
 from glemu.commands import enable as EN
 from glemu.commands.errors import invalid_enum
 from glemu.state import transform as TS
@@ -88,6 +89,9 @@ def _getters() -> dict[int, Callable]:
         int(E.GL_SEPARATE_SPECULAR_COLOR) if lt(c).separate_specular else int(E.GL_SINGLE_COLOR),))
     add("GL_COLOR_MATERIAL_FACE", lambda c: (lt(c).color_material_face,))
     add("GL_COLOR_MATERIAL_PARAMETER", lambda c: (lt(c).color_material_mode,))
+    # glemu's specular-vector extension (glemu/extensions.py)
+    g[int(X.GL_LIGHT_MODEL_SPECULAR_VECTOR_GLEMU)] = lambda c: (int(
+        X.GL_REFLECTION_VECTOR_GLEMU if lt(c).mirror_specular else X.GL_HALFWAY_VECTOR_GLEMU),)
     # rasterization
     add("GL_POINT_SIZE", lambda c: (c.state.point.size,))
     add("GL_LINE_WIDTH", lambda c: (c.state.line.width,))
