@@ -584,3 +584,66 @@ def test_back_material_between_begin_and_end(diff, pname):
     ours = diff.glemu_frame(_per_vertex_scene(pname, "GL_BACK", flip=True))
     mesa = diff.mesa_frame(_per_vertex_scene(pname, "GL_FRONT_AND_BACK", flip=True))
     Comparison(mesa, ours).assert_close(max_pixels=0, min_drawn=500)
+
+
+# --- other ways of issuing lit geometry ------------------------------------------------------------
+def test_lit_display_list_with_materials(diff):
+    """A display list holding glMaterial calls inside and outside glBegin/glEnd, replayed under
+    smooth and then flat shading."""
+
+    def scene(gl):
+        perspective(gl)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.5, 0.7, 1.0, 0.0))
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, gl.GL_COMPILE)
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (0.9, 0.2, 0.2, 1.0))
+        gl.glBegin(gl.GL_TRIANGLES)
+        for k, v in enumerate(((-0.81, -0.79, 0.0), (0.79, -0.81, 0.0), (0.01, 0.79, 0.0))):
+            gl.glNormal3f(0.2 * k - 0.2, 0.1, 1.0)
+            gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT_AND_DIFFUSE,
+                            (0.3 * k + 0.1, 0.9 - 0.3 * k, 0.5, 1.0))
+            gl.glVertex3f(*v)
+        gl.glEnd()
+        gl.glEndList()
+        lit(gl)
+        gl.glCallList(lst)
+        gl.glTranslatef(0.2, 0.2, -0.5)
+        gl.glShadeModel(gl.GL_FLAT)
+        gl.glCallList(lst)
+        gl.glDeleteLists(lst, 1)
+
+    _check(diff, scene, min_drawn=1000)
+
+
+def test_lit_vertex_arrays_with_colour_material(diff):
+    def scene(gl):
+        ortho(gl)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.5, 0.7, 1.0, 0.0))
+        lit(gl)
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+        pos = np.array([(-0.81, -0.79, 0), (0.79, -0.81, 0), (0.01, 0.79, 0)], np.float32)
+        nrm = np.array([(-0.3, 0, 1), (0.3, 0.1, 1), (0, 0.5, 1)], np.float32)
+        col = np.array([(1, 0, 0), (0, 1, 0), (0, 0, 1)], np.float32)
+        for array in (gl.GL_VERTEX_ARRAY, gl.GL_NORMAL_ARRAY, gl.GL_COLOR_ARRAY):
+            gl.glEnableClientState(array)
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, pos)
+        gl.glNormalPointer(gl.GL_FLOAT, 0, nrm)
+        gl.glColorPointer(3, gl.GL_FLOAT, 0, col)
+        gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
+        for array in (gl.GL_VERTEX_ARRAY, gl.GL_NORMAL_ARRAY, gl.GL_COLOR_ARRAY):
+            gl.glDisableClientState(array)
+
+    _check(diff, scene, min_drawn=1000)
+
+
+def test_two_sided_lighting_in_polygon_mode_line(diff):
+    """Back faces outlined (glPolygonMode(GL_BACK, GL_LINE)) keep the back material."""
+
+    def scene(gl):
+        _two_sided(False)(gl)
+
+    def outlined(gl):
+        gl.glPolygonMode(gl.GL_BACK, gl.GL_LINE)
+        scene(gl)
+
+    _check(diff, outlined, min_drawn=500)

@@ -341,3 +341,32 @@ def test_phong_lit_lines_and_points(diff96):
         ref = ref_lighting(p, normalize(n), MATERIAL, lights, MODEL_AMBIENT)
         got = img[SIZE - 1 - int(y), int(x), :3].astype(float)
         assert np.abs(got - 255 * ref).max() <= TOLERANCE, (got, 255 * ref)
+
+
+@pytest.mark.parametrize("two_side", [False, True], ids=["one-sided", "two-sided"])
+def test_phong_per_vertex_material_polygon_mode_line(diff96, two_side):
+    """Through the polygon-mode geometry stage (glPolygonMode GL_LINE) the interpolated
+    materials must survive: where the outline covers a pixel the filled triangle covers too,
+    the two frames agree within 1 level (the colour changes at most 3 levels per pixel here, and
+    both sample the same interpolated attributes at the pixel centre)."""
+    lights = LIGHTS["point-attenuated"]
+
+    def per_vertex(gl, k):
+        gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, (*_PV_DIFFUSE[k], 1.0))
+        gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, float(_PV_SHININESS[k]))
+
+    def scene(mode, pv=per_vertex):
+        def draw(gl):
+            _setup(gl, lights, two_side=two_side)
+            gl.glPolygonMode(gl.GL_FRONT_AND_BACK, mode)
+            _triangle(gl, per_vertex=pv)
+
+        return draw
+
+    fill = diff96.glemu_frame(scene(0x1B02))  # GL_FILL
+    line = diff96.glemu_frame(scene(0x1B01))  # GL_LINE
+    both = line.any(-1) & fill.any(-1)
+    assert both.sum() > 80
+    assert np.abs(fill.astype(int) - line.astype(int)).max(-1)[both].max() <= 1
+    plain = diff96.glemu_frame(scene(0x1B01, pv=None))
+    assert (np.abs(plain.astype(int) - line.astype(int)).max(-1)[both] > 3).sum() > 40
