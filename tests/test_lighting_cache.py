@@ -8,7 +8,8 @@ and other continuous values are uniforms.  So a change of a value compiles nothi
 kind compiles one program the first time and nothing when it comes back, and a frame that
 repeats the previous one uploads no block whose state did not change.
 
-A fresh context per test: its program cache starts empty, so the counts are exact.
+A fresh context per test, given an empty program cache of its own (glemu contexts normally
+share the cache of the GL context they draw through), so the counts are exact.
 """
 from __future__ import annotations
 
@@ -20,7 +21,10 @@ import glemu.GL as gl
 
 @pytest.fixture
 def ctx():
+    from glemu.render.programs import ProgramCache
+
     c = glemu.Context(16, 16)
+    c.renderer.programs = ProgramCache(c.mgl)
     c.make_current()
     yield c
     c.release()
