@@ -79,6 +79,9 @@ class Context:
         self.attrib_stack: list = []
         self.client_attrib_stack: list = []
         self.frames = 0
+        #: Called (with the context's GL current) when the context is released: owners of GPU
+        #: objects kept outside the state (e.g. the tessellated-shape cache) free them here.
+        self.release_hooks: list[Callable[[], None]] = []
         self._released = False
         self.framebuffer.bind()
         _contexts.add(self)
@@ -103,6 +106,9 @@ class Context:
             RECORDER.reset()
             _current.ctx = None
         self.backend.make_current()
+        for hook in self.release_hooks:
+            hook()
+        self.release_hooks.clear()
         for lst in self.lists.values():
             lst.release()
         self.lists.clear()
