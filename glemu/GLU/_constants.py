@@ -1,0 +1,105 @@
+"""The GLU 1.3 tokens, with the values of ``<GL/glu.h>`` (GLU 1.3 specification, appendix; the
+GLU tokens are not in the GL registry's gl.xml).  Like PyOpenGL's, each is an ``int`` whose repr
+is its name.
+
+The quadric tokens are defined once, in :mod:`glemu.shapes.quadrics` (whose generators take
+them), and re-exported here.
+"""
+from __future__ import annotations
+
+from glemu._constant import Constant
+from glemu.shapes.quadrics import (
+    GLU_FILL,
+    GLU_FLAT,
+    GLU_INSIDE,
+    GLU_INVALID_ENUM,
+    GLU_INVALID_VALUE,
+    GLU_LINE,
+    GLU_NONE,
+    GLU_OUTSIDE,
+    GLU_POINT,
+    GLU_SILHOUETTE,
+    GLU_SMOOTH,
+)
+
+_QUADRIC_TOKENS = [GLU_SMOOTH, GLU_FLAT, GLU_NONE, GLU_POINT, GLU_LINE, GLU_FILL, GLU_SILHOUETTE,
+                   GLU_OUTSIDE, GLU_INSIDE, GLU_INVALID_ENUM, GLU_INVALID_VALUE]
+
+# (name, value) in glu.h's order and grouping.
+_TOKENS = (
+    # Extensions, Boolean, Version
+    ("GLU_EXT_object_space_tess", 1), ("GLU_EXT_nurbs_tessellator", 1),
+    ("GLU_FALSE", 0), ("GLU_TRUE", 1),
+    ("GLU_VERSION_1_1", 1), ("GLU_VERSION_1_2", 1), ("GLU_VERSION_1_3", 1),
+    # StringName
+    ("GLU_VERSION", 100800), ("GLU_EXTENSIONS", 100801),
+    # ErrorCode (GLU_INVALID_ENUM / GLU_INVALID_VALUE: see the quadric tokens)
+    ("GLU_OUT_OF_MEMORY", 100902), ("GLU_INCOMPATIBLE_GL_VERSION", 100903),
+    ("GLU_INVALID_OPERATION", 100904),
+    # NurbsDisplay
+    ("GLU_OUTLINE_POLYGON", 100240), ("GLU_OUTLINE_PATCH", 100241),
+    # NurbsCallback
+    ("GLU_NURBS_ERROR", 100103), ("GLU_ERROR", 100103),
+    ("GLU_NURBS_BEGIN", 100164), ("GLU_NURBS_BEGIN_EXT", 100164),
+    ("GLU_NURBS_VERTEX", 100165), ("GLU_NURBS_VERTEX_EXT", 100165),
+    ("GLU_NURBS_NORMAL", 100166), ("GLU_NURBS_NORMAL_EXT", 100166),
+    ("GLU_NURBS_COLOR", 100167), ("GLU_NURBS_COLOR_EXT", 100167),
+    ("GLU_NURBS_TEXTURE_COORD", 100168), ("GLU_NURBS_TEX_COORD_EXT", 100168),
+    ("GLU_NURBS_END", 100169), ("GLU_NURBS_END_EXT", 100169),
+    ("GLU_NURBS_BEGIN_DATA", 100170), ("GLU_NURBS_BEGIN_DATA_EXT", 100170),
+    ("GLU_NURBS_VERTEX_DATA", 100171), ("GLU_NURBS_VERTEX_DATA_EXT", 100171),
+    ("GLU_NURBS_NORMAL_DATA", 100172), ("GLU_NURBS_NORMAL_DATA_EXT", 100172),
+    ("GLU_NURBS_COLOR_DATA", 100173), ("GLU_NURBS_COLOR_DATA_EXT", 100173),
+    ("GLU_NURBS_TEXTURE_COORD_DATA", 100174), ("GLU_NURBS_TEX_COORD_DATA_EXT", 100174),
+    ("GLU_NURBS_END_DATA", 100175), ("GLU_NURBS_END_DATA_EXT", 100175),
+    # NurbsProperty
+    ("GLU_AUTO_LOAD_MATRIX", 100200), ("GLU_CULLING", 100201),
+    ("GLU_SAMPLING_TOLERANCE", 100203), ("GLU_DISPLAY_MODE", 100204),
+    ("GLU_PARAMETRIC_TOLERANCE", 100202), ("GLU_SAMPLING_METHOD", 100205),
+    ("GLU_U_STEP", 100206), ("GLU_V_STEP", 100207),
+    ("GLU_NURBS_MODE", 100160), ("GLU_NURBS_MODE_EXT", 100160),
+    ("GLU_NURBS_TESSELLATOR", 100161), ("GLU_NURBS_TESSELLATOR_EXT", 100161),
+    ("GLU_NURBS_RENDERER", 100162), ("GLU_NURBS_RENDERER_EXT", 100162),
+    # NurbsSampling
+    ("GLU_OBJECT_PARAMETRIC_ERROR", 100208), ("GLU_OBJECT_PARAMETRIC_ERROR_EXT", 100208),
+    ("GLU_OBJECT_PATH_LENGTH", 100209), ("GLU_OBJECT_PATH_LENGTH_EXT", 100209),
+    ("GLU_PATH_LENGTH", 100215), ("GLU_PARAMETRIC_ERROR", 100216),
+    ("GLU_DOMAIN_DISTANCE", 100217),
+    # NurbsTrim
+    ("GLU_MAP1_TRIM_2", 100210), ("GLU_MAP1_TRIM_3", 100211),
+    # TessCallback
+    ("GLU_TESS_BEGIN", 100100), ("GLU_BEGIN", 100100),
+    ("GLU_TESS_VERTEX", 100101), ("GLU_VERTEX", 100101),
+    ("GLU_TESS_END", 100102), ("GLU_END", 100102),
+    ("GLU_TESS_ERROR", 100103),
+    ("GLU_TESS_EDGE_FLAG", 100104), ("GLU_EDGE_FLAG", 100104),
+    ("GLU_TESS_COMBINE", 100105), ("GLU_TESS_BEGIN_DATA", 100106),
+    ("GLU_TESS_VERTEX_DATA", 100107), ("GLU_TESS_END_DATA", 100108),
+    ("GLU_TESS_ERROR_DATA", 100109), ("GLU_TESS_EDGE_FLAG_DATA", 100110),
+    ("GLU_TESS_COMBINE_DATA", 100111),
+    # TessContour
+    ("GLU_CW", 100120), ("GLU_CCW", 100121), ("GLU_INTERIOR", 100122),
+    ("GLU_EXTERIOR", 100123), ("GLU_UNKNOWN", 100124),
+    # TessProperty
+    ("GLU_TESS_WINDING_RULE", 100140), ("GLU_TESS_BOUNDARY_ONLY", 100141),
+    ("GLU_TESS_TOLERANCE", 100142),
+    # TessError
+    ("GLU_TESS_MISSING_BEGIN_POLYGON", 100151), ("GLU_TESS_MISSING_BEGIN_CONTOUR", 100152),
+    ("GLU_TESS_MISSING_END_POLYGON", 100153), ("GLU_TESS_MISSING_END_CONTOUR", 100154),
+    ("GLU_TESS_COORD_TOO_LARGE", 100155), ("GLU_TESS_NEED_COMBINE_CALLBACK", 100156),
+    # TessWinding
+    ("GLU_TESS_WINDING_ODD", 100130), ("GLU_TESS_WINDING_NONZERO", 100131),
+    ("GLU_TESS_WINDING_POSITIVE", 100132), ("GLU_TESS_WINDING_NEGATIVE", 100133),
+    ("GLU_TESS_WINDING_ABS_GEQ_TWO", 100134),
+)
+# NurbsError: GLU_NURBS_ERROR1 .. 37 = 100251 .. 100287; TessError: GLU_TESS_ERROR1 .. 8.
+_SERIES = tuple((f"GLU_NURBS_ERROR{k}", 100250 + k) for k in range(1, 38)) + tuple(
+    (f"GLU_TESS_ERROR{k}", 100150 + k) for k in range(1, 9))
+
+__all__ = [c.name for c in _QUADRIC_TOKENS] + ["GLU_TESS_MAX_COORD"]
+for _name, _value in _TOKENS + _SERIES:
+    globals()[_name] = Constant(_name, _value)
+    __all__.append(_name)
+
+#: TessProperty GLU_TESS_TOLERANCE's bound on coordinates (a double in glu.h).
+GLU_TESS_MAX_COORD = 1.0e150
