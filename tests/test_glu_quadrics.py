@@ -53,7 +53,7 @@ def defined_normals(shape: str, style: str, normals: str) -> bool:
                 and style in ("GLU_POINT", "GLU_SILHOUETTE"))
 
 
-def setup_scene(gl, lit: bool = True) -> None:
+def setup_scene(gl, lit: bool = True, two_side: bool = True, depth_test: bool = True) -> None:
     gl.glMatrixMode(gl.GL_PROJECTION)
     gl.glFrustum(-0.6, 0.6, -0.6, 0.6, 1.5, 10.0)
     gl.glMatrixMode(gl.GL_MODELVIEW)
@@ -61,11 +61,12 @@ def setup_scene(gl, lit: bool = True) -> None:
     gl.glTranslatef(0.0, 0.0, -5.0)
     gl.glRotatef(-62.0, 1.0, 0.0, 0.0)
     gl.glRotatef(33.0, 0.0, 0.0, 1.0)
-    gl.glEnable(gl.GL_DEPTH_TEST)
+    if depth_test:
+        gl.glEnable(gl.GL_DEPTH_TEST)
     if lit:
         gl.glEnable(gl.GL_LIGHTING)
         gl.glEnable(gl.GL_LIGHT0)
-        gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, gl.GL_TRUE)
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, gl.GL_TRUE if two_side else gl.GL_FALSE)
         gl.glLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, (0.9, 0.85, 0.8, 1.0))
         gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
         gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT_AND_DIFFUSE, (0.35, 0.6, 0.9, 1.0))
