@@ -13,6 +13,9 @@ Attributes a shape does not set (the colour always; the normal with GLU_NONE or 
 glNormal; the texture coordinates without GLU texturing) are stored as NaN and take the current
 value at draw time (:func:`glemu.geometry.display_lists.fill_inherited`), as they would in GL.
 
+The decomposition is fixed when the shape is built, which is right for every mode the libraries
+use (no shape is drawn with GL_QUADS, whose split a renderer may choose per draw).
+
 Inside glNewList the item is appended to the list being compiled (its own buffers: deleting the
 list must not free the cache's); between glBegin and glEnd the draw is GL_INVALID_OPERATION
 (section 2.6.3: the library's glBegin / glDrawArrays would be).  The cache is a per-context LRU,
