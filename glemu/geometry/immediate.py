@@ -21,8 +21,35 @@ from glemu.geometry.vertices import COL, MATERIAL_STRIDE, NRM, POS, STRIDE, TEX
 _MATERIAL_OFFSETS = {"ambient": 0, "diffuse": 4, "specular": 8, "emission": 12, "shininess": 16}
 
 
+_STEP4: list[int] = []  # 0, 4, 8 ...: the event positions of "one event before each vertex"
+
+
+def _one_per_vertex(idx: list, n: int) -> bool:
+    """Whether the events are exactly one just before each of the ``n`` vertices (idx are
+    float counts, 4 per vertex), the usual glNormal + glVertex pattern."""
+    if len(idx) != n or idx[-1] != 4 * (n - 1):
+        return False
+    if len(_STEP4) < n:
+        _STEP4[:] = range(0, 8 * n, 4)
+    return idx == _STEP4[:n]
+
+
+def _expand_into(out: np.ndarray, n: int, base: Sequence[float], idx: list, vals: list,
+                 width: int) -> None:
+    """Per-vertex values from events, written to ``out`` (n, width): vertex i gets the value of
+    the last event at or before it, or ``base`` (current when the batch began) before the
+    first.  ``idx`` are float counts at event time (4 per vertex)."""
+    if not idx:
+        out[:] = base
+        return
+    if _one_per_vertex(idx, n):
+        out[:] = np.fromiter(vals, np.float32, len(vals)).reshape(n, width)
+        return
+    out[:] = _expand(n, base, idx, vals, width)
+
+
 def _expand(n: int, base: Sequence[float], idx: list, vals: list, width: int) -> np.ndarray:
-    """Per-vertex values from events: ``idx`` are float counts at event time (4 per vertex)."""
+    """The general case of :func:`_expand_into`, as a new (n, width) array."""
     if not idx:
         return np.asarray(base, dtype=np.float32)
     at = np.asarray(idx, dtype=np.int64) // 4
@@ -110,10 +137,11 @@ class ImmediateRecorder:
         n = len(self.verts) // 4
         vertices = np.empty((n, STRIDE), dtype=np.float32)
         if n:
-            vertices[:, POS] = np.asarray(self.verts, dtype=np.float32).reshape(n, 4)
-            vertices[:, NRM] = _expand(n, self.base_normal, self.normal_idx, self.normal_val, 3)
-            vertices[:, COL] = _expand(n, self.base_color, self.color_idx, self.color_val, 4)
-            vertices[:, TEX] = _expand(n, self.base_tex, self.tex_idx, self.tex_val, 4)
+            vertices[:, POS] = np.fromiter(self.verts, np.float32, 4 * n).reshape(n, 4)
+            _expand_into(vertices[:, NRM], n, self.base_normal, self.normal_idx,
+                         self.normal_val, 3)
+            _expand_into(vertices[:, COL], n, self.base_color, self.color_idx, self.color_val, 4)
+            _expand_into(vertices[:, TEX], n, self.base_tex, self.tex_idx, self.tex_val, 4)
         materials = None
         if self.material_events and n:
             materials = self._expand_materials(n, front_material, back_material)

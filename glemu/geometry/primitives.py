@@ -106,10 +106,23 @@ def polygon_edges(mode: int, n: int) -> np.ndarray | None:
 
     Shape (triangles, 3): corner k of a triangle flags the edge from corner k to corner k+1.
     Used for glPolygonMode(GL_LINE / GL_POINT), which outlines the original polygons.
-    Returns None for non-polygon modes.
+    Returns None for non-polygon modes.  The array is read-only (shared between calls).
     """
     if BASE.get(mode) != GL_TRIANGLES:
         return None
+    if n <= 4096:
+        return _polygon_edges_cached(mode, n)
+    return _polygon_edges(mode, n)
+
+
+@lru_cache(maxsize=512)
+def _polygon_edges_cached(mode: int, n: int) -> np.ndarray:
+    e = _polygon_edges(mode, n)
+    e.setflags(write=False)
+    return e
+
+
+def _polygon_edges(mode: int, n: int) -> np.ndarray:
     if mode in (GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN):
         t = len(indices(mode, n)) // 3
         return np.ones((t, 3), dtype=bool)
