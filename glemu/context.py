@@ -22,6 +22,7 @@ from glemu.backends.rawgl import RawGL
 from glemu.error import GLError, NoContext
 from glemu.geometry import display_lists as DL
 from glemu.geometry.immediate import ImmediateRecorder
+from glemu.geometry.primitives import identity_first
 from glemu.render.framebuffer import Framebuffer
 from glemu.render.renderer import Renderer
 from glemu.state import GLState, next_serial
@@ -307,6 +308,10 @@ class Context:
                 mat_inherit = None
         source = StaticSource(self.mgl, filled, indices,
                               np.nan_to_num(materials) if materials is not None else None)
+        for (_base, idx, _edges), (_b, seg_first, _c, _e) in zip(segments, segs):
+            vertex_first = identity_first(idx)
+            if vertex_first is not None:
+                source.direct[seg_first] = vertex_first
         return DL.GeometryItem(source, segs, vertices, inherit, materials, mat_inherit)
 
     def execute_list(self, name: int) -> None:

@@ -14,7 +14,7 @@ _INDEX_TYPES = {int(E.GL_UNSIGNED_BYTE): np.uint8, int(E.GL_UNSIGNED_SHORT): np.
 
 def _segments(mode: int, count: int, edge_flags: np.ndarray | None, remap=None) -> list:
     base = P.BASE[mode]
-    idx = P.indices(mode, count)
+    idx = P.run_indices(mode, 0, count)
     edges = P.polygon_edges(mode, count)
     if edges is not None and edge_flags is not None:
         edges = edges & edge_flags[idx.reshape(-1, 3)]

@@ -152,7 +152,7 @@ class ImmediateRecorder:
         segments = []
         for mode, first, count in self.runs:
             base = P.BASE[mode]
-            idx = P.indices(mode, count) + np.int32(first)
+            idx = P.run_indices(mode, first, count)
             edges = P.polygon_edges(mode, count)
             if edges is not None and edge_flags is not None:
                 edges = edges & edge_flags[idx.reshape(-1, 3)]

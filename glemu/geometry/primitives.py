@@ -53,6 +53,43 @@ def indices(mode: int, count: int) -> np.ndarray:
     return _indices(mode, count)
 
 
+#: Modes whose indices are 0, 1, 2 ... (the vertices in order): they can be drawn unindexed.
+IDENTITY = {GL_POINTS: 1, GL_LINES: 2, GL_TRIANGLES: 3}
+_ARANGES: list[np.ndarray] = []  # read-only 0, 1, 2 ...; grown by doubling, old ones kept
+
+
+def identity(first: int, count: int) -> np.ndarray:
+    """first, first + 1 ... first + count - 1 (int32), as a read-only view of a shared range,
+    so that :func:`identity_first` recognises it and the renderer can skip the index buffer."""
+    end = first + count
+    if not _ARANGES or len(_ARANGES[-1]) < end:
+        size = 1 << max(12, (end - 1).bit_length())
+        a = np.arange(size, dtype=np.int32)
+        a.setflags(write=False)
+        _ARANGES.append(a)
+    return _ARANGES[-1][first:end]
+
+
+def identity_first(idx: np.ndarray) -> int | None:
+    """The first vertex when ``idx`` came from :func:`identity` (a contiguous run of vertices),
+    else None."""
+    base = idx.base
+    if base is None or not len(idx):
+        return None
+    for a in _ARANGES:
+        if base is a:
+            return int(idx[0])
+    return None
+
+
+def run_indices(mode: int, first: int, count: int) -> np.ndarray:
+    """The indices of ``count`` vertices of ``mode`` that start at vertex ``first``."""
+    k = IDENTITY.get(mode)
+    if k is not None:
+        return identity(first, count - count % k)
+    return indices(mode, count) + np.int32(first)
+
+
 def _indices(mode: int, n: int) -> np.ndarray:
     i32 = np.int32
     if mode == GL_POINTS:

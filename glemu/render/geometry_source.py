@@ -70,10 +70,12 @@ class StreamSource(_Buffers):
         buf.write(data)
         self.uploads += 1
 
-    def upload(self, vertices: np.ndarray, indices: np.ndarray,
+    def upload(self, vertices: np.ndarray, indices: np.ndarray | None,
                materials: np.ndarray | None = None, edges: np.ndarray | None = None) -> None:
+        """``indices`` None: the batch is drawn unindexed, the index buffer is left as it is."""
         self._fit("vbo", vertices)
-        self._fit("ibo", indices)
+        if indices is not None or self.ibo is None:
+            self._fit("ibo", indices if indices is not None else np.zeros(1, np.int32))
         self.has_materials = materials is not None
         if materials is not None:
             self._fit("mbo", materials)
@@ -100,6 +102,9 @@ class StaticSource(_Buffers):
         self.mbo = mgl.buffer(materials.tobytes()) if materials is not None else None
         self.has_materials = materials is not None
         self.expanded: dict = {}
+        #: first index -> first vertex, for segments that are a run of vertices (drawn
+        #: unindexed); filled by whoever builds the segments
+        self.direct: dict[int, int] = {}
 
     def rewrite_vertices(self, vertices: np.ndarray) -> None:
         self.vertices = vertices

@@ -156,28 +156,39 @@ class Renderer:
         """Draw a batch from immediate mode or client arrays (uploaded to the stream buffers)."""
         if not segments or not len(vertices):
             return
-        if len(segments) == 1:
-            all_idx = segments[0][1]
-        else:
-            all_idx = np.concatenate([s[1] for s in segments])
-        self.stream.upload(vertices, np.ascontiguousarray(all_idx, dtype=np.int32), materials)
+        # Segments that are a contiguous run of the vertices (P.identity) are drawn unindexed;
+        # only the others' indices go to the index buffer.
+        direct = [P.identity_first(s[1]) for s in segments]
+        indexed = [s[1] for s, d in zip(segments, direct) if d is None]
+        all_idx = None
+        if len(indexed) == 1:
+            all_idx = np.ascontiguousarray(indexed[0], dtype=np.int32)
+        elif indexed:
+            all_idx = np.concatenate(indexed).astype(np.int32, copy=False)
+        self.stream.upload(vertices, all_idx, materials)
         first = 0
-        for base, idx, edges in segments:
+        for (base, idx, edges), vertex_first in zip(segments, direct):
             n = len(idx)
             if n:
                 self._draw(self.stream, base, first, n, materials is not None,
-                           lambda idx=idx, edges=edges: (vertices, idx, materials, edges))
-            first += n
+                           lambda idx=idx, edges=edges: (vertices, idx, materials, edges),
+                           vertex_first)
+            if vertex_first is None:
+                first += n
 
     def draw_static(self, source: StaticSource, segments: list) -> None:
         """Draw a display list's geometry: ``segments`` are (base, first, count, edges)."""
         for base, first, count, edges in segments:
             if count:
                 self._draw(source, base, first, count, source.has_materials,
-                           lambda s=source, f=first, c=count, e=edges: s.expanded_data(f, c, e))
+                           lambda s=source, f=first, c=count, e=edges: s.expanded_data(f, c, e),
+                           source.direct.get(first))
 
     def _draw(self, source: _Buffers, base: int, first: int, count: int,
-              has_materials: bool, expand) -> None:
+              has_materials: bool, expand, vertex_first: int | None = None) -> None:
+        """Draw ``count`` indices from ``first`` of ``source``'s index buffer - or, when
+        ``vertex_first`` is given, ``count`` vertices from that one, unindexed (the indices
+        are that run of vertices)."""
         st = self.state
         pv_mat = has_materials and st.lighting.enabled
         user_cull = self._user_cull_bits()
@@ -190,7 +201,11 @@ class Renderer:
         cull = _CULL_FOR_KEEP[3 & ~user_cull] if base == P.GL_TRIANGLES and user_cull else None
         _key, prog = self._program(pv_mat)
         self.pipeline.apply(st, cull=cull, clip_mask=_key.clip_mask, base_mode=base)
-        source.vao(prog, materials=pv_mat).render(base, vertices=count, first=first)
+        if vertex_first is None:
+            source.vao(prog, materials=pv_mat).render(base, vertices=count, first=first)
+        else:
+            source.vao(prog, materials=pv_mat, indexed=False).render(base, vertices=count,
+                                                                     first=vertex_first)
         self.draw_calls += 1
 
     def _draw_polygon_modes(self, source, first, count, pv_mat, user_cull, expand) -> None:

@@ -1,0 +1,119 @@
+"""The hot-path shortcuts (issue 5) change nothing that is drawn: each scene goes through a
+shortcut and through the general path and must match Mesa's frame (0 differing pixels; a pixel
+differs when a channel differs by more than 1, as everywhere in the differential tests)."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from glemu.geometry import immediate as IM
+from glemu.geometry import primitives as P
+
+
+def _lit(gl):
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glOrtho(-1, 1, -1, 1, -1, 1)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.3, 0.4, 1.0, 0.0))
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (0.6, 0.6, 0.6, 1.0))
+    gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 20.0)
+
+
+_TRIS = [((-0.9, -0.9), (0.1, -0.8), (-0.4, 0.1)), ((0.0, 0.0), (0.9, 0.1), (0.5, 0.9)),
+         ((-0.9, 0.2), (-0.2, 0.3), (-0.6, 0.9))]
+
+
+def _normal(i, k):
+    n = np.array([0.3 * (k - 1), 0.2 * (i - 1), 1.0])
+    return tuple((n / np.linalg.norm(n)).tolist())
+
+
+def _triangles(gl, per_vertex_normals=True):
+    gl.glBegin(gl.GL_TRIANGLES)
+    for i, tri in enumerate(_TRIS):
+        if not per_vertex_normals:
+            gl.glNormal3f(*_normal(i, 0))
+        for k, (x, y) in enumerate(tri):
+            if per_vertex_normals:
+                gl.glNormal3f(*_normal(i, k))
+            gl.glVertex2f(x, y)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("per_vertex_normals", [True, False],
+                         ids=["one-normal-per-vertex", "normal-per-triangle"])
+def test_immediate_triangles_unindexed(diff, per_vertex_normals):
+    def scene(gl):
+        _lit(gl)
+        # a line strip before the triangles: an indexed segment in the same batch, and the
+        # unindexed run of triangles starts at vertex 4
+        gl.glBegin(gl.GL_LINE_STRIP)
+        for x, y in ((0.2, -0.9), (0.9, -0.9), (0.2, -0.3), (0.9, -0.3)):
+            gl.glNormal3f(0.0, 0.3, 0.95)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+        _triangles(gl, per_vertex_normals)
+
+    diff.compare(scene).assert_close(max_pixels=0, min_drawn=300)
+
+
+def test_display_list_triangles_unindexed(diff):
+    def scene(gl):
+        _lit(gl)
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, gl.GL_COMPILE)
+        gl.glBegin(gl.GL_QUADS)  # an indexed segment first, then an unindexed one
+        for x, y in ((0.2, -0.9), (0.9, -0.9), (0.9, -0.3), (0.2, -0.3)):
+            gl.glNormal3f(0.0, 0.3, 0.95)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+        gl.glBegin(gl.GL_LINES)
+        gl.glVertex2f(-0.9, 0.95)
+        gl.glVertex2f(0.9, 0.95)
+        gl.glEnd()
+        _triangles(gl)
+        gl.glEndList()
+        gl.glCallList(lst)
+        gl.glDeleteLists(lst, 1)
+
+    diff.compare(scene).assert_close(max_pixels=0, min_drawn=300)
+
+
+def test_draw_arrays_unindexed_and_elements(diff):
+    pos = np.array([p for tri in _TRIS for p in tri], dtype=np.float32)
+    nrm = np.array([_normal(i, k) for i in range(3) for k in range(3)], dtype=np.float32)
+
+    def scene(gl):
+        _lit(gl)
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+        gl.glVertexPointer(2, gl.GL_FLOAT, 0, pos)
+        gl.glNormalPointer(gl.GL_FLOAT, 0, nrm)
+        gl.glDrawArrays(gl.GL_TRIANGLES, 3, 6)  # from a first vertex other than 0
+        gl.glDrawElements(gl.GL_TRIANGLES, 3, gl.GL_UNSIGNED_INT,
+                          np.array([2, 1, 0], dtype=np.uint32))
+        gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+        gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+
+    diff.compare(scene).assert_close(max_pixels=0, min_drawn=300)
+
+
+def test_identity_runs_are_the_general_indices():
+    for mode in (P.GL_POINTS, P.GL_LINES, P.GL_TRIANGLES, P.GL_QUADS, P.GL_TRIANGLE_FAN):
+        for first, count in ((0, 7), (5, 9), (3, 5000)):
+            fast = P.run_indices(mode, first, count)
+            assert np.array_equal(fast, P.indices(mode, count) + first)
+            assert (P.identity_first(fast) == first) == (mode in P.IDENTITY)
+    assert P.identity_first(np.arange(4, dtype=np.int32)) is None  # not a shared range
+
+
+@pytest.mark.parametrize("idx", [[0, 4, 8], [0, 4, 4], [0, 8], [4, 8, 12], [], [0, 4, 8, 12]])
+def test_event_expansion_fast_path_matches_general(idx):
+    n = 3
+    vals = [float(v) for v in range(3 * len(idx))]
+    out = np.empty((n, 3), np.float32)
+    IM._expand_into(out, n, (9.0, 9.0, 9.0), list(idx), vals, 3)
+    expected = np.broadcast_to(IM._expand(n, (9.0, 9.0, 9.0), list(idx), vals, 3), (n, 3))
+    assert np.array_equal(out, expected)
