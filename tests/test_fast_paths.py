@@ -117,3 +117,27 @@ def test_event_expansion_fast_path_matches_general(idx):
     IM._expand_into(out, n, (9.0, 9.0, 9.0), list(idx), vals, 3)
     expected = np.broadcast_to(IM._expand(n, (9.0, 9.0, 9.0), list(idx), vals, 3), (n, 3))
     assert np.array_equal(out, expected)
+
+
+def test_material_only_changes_write_only_the_materials(diff):
+    """glMaterial between draws rewrites the materials alone; a glLight after that the whole
+    Lighting block - each draw must still see the right light and material."""
+    def scene(gl):
+        _lit(gl)
+        for i, tri in enumerate(_TRIS):
+            gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.2 + 0.3 * i, 0.8 - 0.3 * i, 0.4, 1.0))
+            if i == 2:
+                gl.glLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, (0.5, 0.9, 0.5, 1.0))
+            gl.glBegin(gl.GL_TRIANGLES)
+            gl.glNormal3f(*_normal(i, 0))
+            for x, y in tri:
+                gl.glVertex2f(x, y)
+            gl.glEnd()
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (1.0, 1.0, 1.0, 1.0))
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, (1.0, 1.0, 1.0, 1.0))
+
+    d = diff.compare(scene)
+    d.assert_close(max_pixels=0, min_drawn=300)
+    # three distinct lit colours (a stale material would repeat one)
+    drawn = d.actual[(d.actual != d.actual[0, 0]).any(axis=2)]
+    assert len({tuple(px) for px in drawn[:, :3].tolist()}) >= 3

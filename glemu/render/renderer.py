@@ -127,11 +127,15 @@ class Renderer:
             self._uploaded[0] = tkey
             self.uniform_uploads += 1
         if st.lighting.enabled:
-            lkey = (st.lighting.serial, st.lighting.material_serial)
-            if self._uploaded[1] != lkey:
+            lt = st.lighting
+            done = self._uploaded[1]
+            if done is None or done[0] != lt.serial:
                 self._ubo[1].write(uniforms.lighting_block(st))
-                self._uploaded[1] = lkey
                 self.uniform_uploads += 1
+            elif done[1] != lt.material_serial:  # only the materials changed
+                self._ubo[1].write(uniforms.materials_bytes(st), offset=uniforms.MATERIALS_OFFSET)
+                self.uniform_uploads += 1
+            self._uploaded[1] = (lt.serial, lt.material_serial)
         fkey = st.fragment_serial
         if self._uploaded[2] != fkey:
             self._ubo[2].write(uniforms.fragment_block(st))

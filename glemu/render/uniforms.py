@@ -20,6 +20,9 @@ _MATERIAL = struct.Struct("20f")
 TRANSFORM_SIZE = 4 * 64 + 8 * 16 + 16
 LIGHTING_SIZE = 16 + 8 * 112 + 2 * 80
 FRAGMENT_SIZE = 5 * 16
+#: Where ``u_material[2]`` starts in the Lighting block (after the model ambient and 8 lights),
+#: so that a material change can be written alone.
+MATERIALS_OFFSET = 16 + 8 * 112
 
 
 def transform_block(state: GLState) -> bytes:
@@ -65,8 +68,13 @@ def lighting_block(state: GLState) -> bytes:
     parts = [_F4.pack(*lt.model_ambient)]
     parts += [_light_bytes(L) for L in enabled]
     parts.append(b"\0" * (112 * (8 - len(enabled))))
-    parts += [_material_bytes(m) for m in lt.materials]
+    parts.append(materials_bytes(state))
     return b"".join(parts)
+
+
+def materials_bytes(state: GLState) -> bytes:
+    """The front and back materials: the Lighting block from MATERIALS_OFFSET on."""
+    return b"".join([_material_bytes(m) for m in state.lighting.materials])
 
 
 def fragment_block(state: GLState, poly_front: int = 0, poly_back: int = 0) -> bytes:
