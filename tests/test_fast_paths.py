@@ -141,3 +141,42 @@ def test_material_only_changes_write_only_the_materials(diff):
     # three distinct lit colours (a stale material would repeat one)
     drawn = d.actual[(d.actual != d.actual[0, 0]).any(axis=2)]
     assert len({tuple(px) for px in drawn[:, :3].tolist()}) >= 3
+
+
+def test_fragment_state_changes_between_draws(diff):
+    """The pipeline state is sent only when its inputs changed: state flipped between draws,
+    and a scissored glClear in between, must all reach the driver."""
+    def quad(gl, x, y, color):
+        gl.glColor4f(*color)
+        gl.glBegin(gl.GL_QUADS)
+        for dx, dy in ((0, 0), (0.8, 0), (0.8, 0.8), (0, 0.8)):
+            gl.glVertex3f(x + dx, y + dy, 0.5 * dx - 0.2)
+        gl.glEnd()
+
+    def scene(gl):
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glOrtho(-1, 1, -1, 1, -1, 1)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        quad(gl, -0.9, -0.9, (1.0, 0.0, 0.0, 1.0))
+        gl.glEnable(gl.GL_BLEND)
+        gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+        quad(gl, -0.5, -0.5, (0.0, 1.0, 0.0, 0.5))
+        gl.glDisable(gl.GL_BLEND)
+        quad(gl, 0.3, 0.3, (1.0, 0.0, 1.0, 1.0))
+        gl.glDepthFunc(gl.GL_GREATER)  # the one change before the next draw
+        quad(gl, -0.7, -0.7, (0.0, 0.0, 1.0, 1.0))
+        gl.glDepthFunc(gl.GL_LESS)
+        gl.glEnable(gl.GL_SCISSOR_TEST)
+        gl.glScissor(8, 8, 16, 16)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glScissor(0, 0, 40, 64)
+        quad(gl, 0.0, 0.0, (1.0, 1.0, 0.0, 1.0))
+        gl.glDisable(gl.GL_SCISSOR_TEST)
+        gl.glColorMask(1, 0, 1, 1)
+        quad(gl, 0.1, -0.9, (1.0, 1.0, 1.0, 1.0))
+        gl.glColorMask(1, 1, 1, 1)
+        quad(gl, 0.5, -0.9, (0.5, 0.5, 0.5, 1.0))
+        gl.glDisable(gl.GL_DEPTH_TEST)
+
+    diff.compare(scene).assert_close(max_pixels=0, min_drawn=800)

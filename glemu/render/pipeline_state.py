@@ -19,24 +19,49 @@ class PipelineState:
     def __init__(self, raw: RawGL) -> None:
         self.raw = raw
         self._applied: dict = {}
+        #: the inputs of the last apply(), while nothing has changed the driver state since
+        self._last: tuple | None = None
         raw.glEnable(GL_PROGRAM_POINT_SIZE)
 
     def invalidate(self) -> None:
         """Forget what the driver has (after moderngl or another user touched the state)."""
         self._applied.clear()
+        self._last = None
 
     def _set(self, key, value, apply) -> None:
         if self._applied.get(key) != value:
             apply(value)
             self._applied[key] = value
+            self._last = None
 
     def _cap(self, cap: int, on: bool) -> None:
         if self._applied.get(cap) != on:
             (self.raw.glEnable if on else self.raw.glDisable)(cap)
             self._applied[cap] = on
+            self._last = None
+
+    @staticmethod
+    def _inputs(s: GLState, cull, clip_mask: int, base_mode: int) -> tuple:
+        """Every value apply() reads (keep the two in step): equal inputs, nothing to send."""
+        t, d, c, st, sc, p = s.transform, s.depth, s.color, s.stencil, s.scissor, s.polygon
+        return (t.viewport, t.depth_range, d.test, d.func, d.mask, c.color_mask, c.blend,
+                c.blend_src_rgb, c.blend_dst_rgb, c.blend_src_alpha, c.blend_dst_alpha,
+                c.blend_eq_rgb, c.blend_eq_alpha, c.blend_color, c.logic_op_enabled, c.logic_op,
+                st.test, st.func, st.ref, st.value_mask, st.fail, st.zfail, st.zpass,
+                st.write_mask, sc.test, sc.box, cull, p.front_face, p.offset_fill,
+                p.offset_line, p.offset_point, p.offset_factor, p.offset_units,
+                (s.line.width, s.line.smooth) if base_mode == 1 else None, s.multisample,
+                clip_mask)
 
     def apply(self, s: GLState, *, cull: int | None, clip_mask: int, base_mode: int) -> None:
         """Send ``s`` for a draw.  ``cull``: the faces to cull (GL enum) or None."""
+        inputs = self._inputs(s, cull, clip_mask, base_mode)
+        if inputs == self._last:
+            return
+        self._apply(s, cull, clip_mask, base_mode)
+        self._last = inputs
+
+    def _apply(self, s: GLState, cull: int | None, clip_mask: int, base_mode: int) -> None:
         raw = self.raw
         vp = s.transform.viewport
         self._set("viewport", vp, lambda v: raw.glViewport(*v))
