@@ -180,3 +180,38 @@ def test_fragment_state_changes_between_draws(diff):
         gl.glDisable(gl.GL_DEPTH_TEST)
 
     diff.compare(scene).assert_close(max_pixels=0, min_drawn=800)
+
+
+def test_shader_key_follows_state_between_draws(diff):
+    """Shader keys are cached by state values and the lighting serial: a light switched on, a
+    light made a spotlight, the shade model and GL_NORMALIZE changed between draws must each
+    pick another program."""
+    def scene(gl):
+        _lit(gl)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, (0.5, 0.4, 0.3, 1.0))
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (0.0, 0.0, 0.0, 1.0))
+        gl.glLightfv(gl.GL_LIGHT1, gl.GL_DIFFUSE, (0.0, 0.0, 0.8, 1.0))
+        gl.glLightfv(gl.GL_LIGHT1, gl.GL_POSITION, (-0.5, 0.0, 0.5, 1.0))
+        steps = [lambda: None,
+                 lambda: gl.glEnable(gl.GL_LIGHT1),
+                 lambda: gl.glLightf(gl.GL_LIGHT1, gl.GL_SPOT_CUTOFF, 40.0),
+                 lambda: gl.glShadeModel(gl.GL_FLAT),
+                 lambda: gl.glEnable(gl.GL_NORMALIZE)]
+        for i, step in enumerate(steps):
+            step()
+            gl.glBegin(gl.GL_TRIANGLES)
+            x = -0.95 + 0.38 * i
+            for k, (dx, dy) in enumerate(((0, -0.9), (0.35, -0.9), (0.15, 0.9))):
+                n = _normal(i % 3, k)
+                gl.glNormal3f(n[0] / 2, n[1] / 2, n[2] / 2)  # unnormalized: NORMALIZE matters
+                gl.glVertex2f(x + dx, dy)
+            gl.glEnd()
+        gl.glDisable(gl.GL_NORMALIZE)
+        gl.glShadeModel(gl.GL_SMOOTH)
+        gl.glDisable(gl.GL_LIGHT1)
+
+    d = diff.compare(scene)
+    d.assert_close(max_pixels=0, min_drawn=300)
+    row = d.expected[32]
+    columns = [round((-0.95 + 0.38 * i + 0.17 + 1) / 2 * 64) for i in range(5)]
+    assert len({tuple(row[c, :3]) for c in columns}) == 5  # each step changed the colour

@@ -50,6 +50,8 @@ class Renderer:
         self.uniform_uploads = 0
         self.draw_calls = 0
         self.texture_lookup = None  # set by the context: name -> TextureObject
+        self._keys: dict[tuple, ShaderKey] = {}  # raw state values -> shader key
+        self._facts: tuple | None = None  # (lighting state, its serial, light facts)
 
     def activate(self) -> None:
         """Bind this renderer's uniform buffers (several glemu contexts can share one GL
@@ -69,11 +71,39 @@ class Renderer:
             return None, None
         return (TEX_ENV_CODES[unit.env_mode], tex.levels[0][3]), tex
 
+    def _light_facts(self, lt) -> tuple:
+        """The light and light-model facts of the key; cached while ``lt.serial`` (bumped by
+        every change of the lights, the light model and GL_COLOR_MATERIAL) stays the same."""
+        cached = self._facts
+        if cached is not None and cached[0] is lt and cached[1] == lt.serial:
+            return cached[2]
+        facts = (tuple((L.directional, L.is_spot, L.attenuated) for L in lt.lights if L.enabled),
+                 lt.two_side, lt.local_viewer, lt.separate_specular, lt.mirror_specular,
+                 tuple(lt.color_material_targets()) if lt.color_material else ())
+        self._facts = (lt, lt.serial, facts)
+        return facts
+
     def make_key(self, per_vertex_material: bool, poly_output: int = 0,
                  poly_faces: int = 0) -> tuple[ShaderKey, object]:
+        """The shader key of the current state (and the texture it samples, or None).  Keys
+        are looked up by the raw state values they are made of, not rebuilt per draw."""
         st = self.state
         lt = st.lighting
         tex_key, tex = self._texture_key()
+        t, fog, color = st.transform, st.fog, st.color
+        raw = (lt.enabled and self._light_facts(lt), lt.shade_model, per_vertex_material,
+               tex_key, fog.enabled and fog.mode, color.alpha_test and color.alpha_func,
+               tuple(t.clip_enabled), t.normalize, t.rescale_normal, poly_output, poly_faces)
+        key = self._keys.get(raw)
+        if key is None:
+            key = self._keys[raw] = self._build_key(tex_key, per_vertex_material, poly_output,
+                                                    poly_faces)
+        return key, tex
+
+    def _build_key(self, tex_key, per_vertex_material: bool, poly_output: int,
+                   poly_faces: int) -> ShaderKey:
+        st = self.state
+        lt = st.lighting
         clip_mask = 0
         for i, on in enumerate(st.transform.clip_enabled):
             if on:
@@ -114,7 +144,7 @@ class Renderer:
                 poly_output=poly_output,
                 poly_faces=poly_faces,
             )
-        return key, tex
+        return key
 
     # -- uniforms ------------------------------------------------------------------------------
     def _upload_blocks(self) -> None:
