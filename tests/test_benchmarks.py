@@ -48,8 +48,10 @@ def test_glemu_draws_what_mesa_draws(results):
 
 
 def test_state_churn_compiles_only_in_the_first_frame(results):
+    # (the first frame may compile nothing: programs are shared by the glemu contexts of one
+    # GL context, and an earlier workload may have built them)
     g = results["state_churn"]["impls"]["glemu"]
-    assert g["first_frame_counters"]["compilations"] >= 1
+    assert g["first_frame_counters"]["uniform_uploads"] >= 1
     assert g["per_frame"]["compilations"] == 0
 
 
