@@ -215,3 +215,33 @@ def test_shader_key_follows_state_between_draws(diff):
     row = d.expected[32]
     columns = [round((-0.95 + 0.38 * i + 0.17 + 1) / 2 * 64) for i in range(5)]
     assert len({tuple(row[c, :3]) for c in columns}) == 5  # each step changed the colour
+
+
+def test_draw_arrays_redraw_sees_data_changed_in_place(diff):
+    """A glDrawArrays of the same arrays with the same bytes reuses the uploaded batch; data
+    changed in place, a new current colour or another range must be drawn anew (GL reads the
+    client arrays at each draw)."""
+    pos = np.array([p for tri in _TRIS for p in tri], dtype=np.float32)
+
+    def scene(gl):
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glOrtho(-1, 1, -1, 1, -1, 1)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        work = pos.copy()
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glVertexPointer(2, gl.GL_FLOAT, 0, work)
+        gl.glColor3f(1.0, 0.0, 0.0)
+        gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)
+        gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)  # the same again
+        gl.glColor3f(0.0, 1.0, 0.0)
+        gl.glDrawArrays(gl.GL_TRIANGLES, 3, 3)
+        work[6:9] += 0.05  # in place: the pointer's data moves
+        gl.glDrawArrays(gl.GL_TRIANGLES, 3, 3)
+        gl.glColor3f(0.0, 0.0, 1.0)
+        gl.glDrawArrays(gl.GL_TRIANGLES, 3, 3)
+        gl.glDrawArrays(gl.GL_TRIANGLES, 6, 3)
+        gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+
+    d = diff.compare(scene)
+    d.assert_close(max_pixels=0, min_drawn=300)
+    assert (d.actual[..., 2] > 200).sum() > 50  # the last colour reached the redraws

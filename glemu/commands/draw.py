@@ -48,8 +48,19 @@ def draw_arrays(ctx, mode: int, first: int, count: int) -> None:
         return
     ctx.close_list_chunk()
     n, c, t = _current_or_nan(ctx)
+    key = None
+    if ctx.compiling is None:
+        # The same arrays drawn again with the same bytes in them: the stream buffers still
+        # hold this batch (data changed in place changes the key, so it is gathered again).
+        key = (m, ca.content_key(first, count, n, c, t))
+        if ctx.renderer.redraw_stream(key):
+            return
     vertices = ca.gather(first, count, n, c, t)
-    _emit(ctx, vertices, _segments(m, count, ca.edge_flags(first, count)))
+    segments = _segments(m, count, ca.edge_flags(first, count))
+    if ctx.compiling is not None:
+        _emit(ctx, vertices, segments)
+    else:
+        ctx.renderer.draw_dynamic(vertices, None, segments, content_key=key)
 
 
 def element_indices(ctx, count: int, gltype: int, indices) -> np.ndarray:

@@ -36,15 +36,25 @@ class ArrayPointer:
     def effective_stride(self) -> int:
         return self.stride or self.size * np.dtype(_DTYPES[self.type]).itemsize
 
-    def fetch(self, first: int, count: int, normalize: bool) -> np.ndarray:
-        """Elements first .. first+count-1 as float32 (count, size)."""
+    def _span(self, first: int, count: int) -> tuple[np.dtype, int, int, int]:
+        """(dtype, stride, first byte, end byte) of elements first .. first+count-1."""
         dt = np.dtype(_DTYPES[self.type])
         stride = self.effective_stride()
-        raw = self.raw
         start = self.offset + first * stride
         need = start + (count - 1) * stride + self.size * dt.itemsize if count else start
-        if raw is None or need > raw.size:
+        if self.raw is None or need > self.raw.size:
             raise IndexError("vertex array access beyond the end of the array")
+        return dt, stride, start, need
+
+    def content(self, first: int, count: int) -> tuple:
+        """What :meth:`fetch` of these elements depends on: the layout and the bytes."""
+        _dt, stride, start, need = self._span(first, count)
+        return (self.size, self.type, stride, self.raw[start:need].tobytes())
+
+    def fetch(self, first: int, count: int, normalize: bool) -> np.ndarray:
+        """Elements first .. first+count-1 as float32 (count, size)."""
+        dt, stride, start, _need = self._span(first, count)
+        raw = self.raw
         view = np.ndarray((count, self.size), dtype=dt, buffer=raw, offset=start,
                           strides=(stride, dt.itemsize))
         out = view.astype(np.float32)
@@ -102,6 +112,16 @@ class ClientArrays:
         else:
             v[:, TEX] = texcoord
         return v
+
+    def content_key(self, first: int, count: int, normal, color, texcoord) -> tuple:
+        """Everything :meth:`gather` and :meth:`edge_flags` of this range depend on: for each
+        enabled array its layout and the bytes it reads, for each disabled one the value
+        passed.  Equal keys mean equal vertices."""
+        key: list = [first, count]
+        for ptr, value in ((self.vertex, None), (self.normal, normal), (self.color, color),
+                           (self.texcoord, texcoord), (self.edge, None)):
+            key.append(ptr.content(first, count) if ptr.enabled else value)
+        return tuple(key)
 
     def edge_flags(self, first: int, count: int) -> np.ndarray | None:
         if not self.edge.enabled:

@@ -51,6 +51,8 @@ class Renderer:
         self.draw_calls = 0
         self.texture_lookup = None  # set by the context: name -> TextureObject
         self._keys: dict[tuple, ShaderKey] = {}  # raw state values -> shader key
+        #: (content key, vertices, segments, direct) of what the stream buffers hold, or None
+        self._stream_content: tuple | None = None
         self._facts: tuple | None = None  # (lighting state, its serial, light facts)
 
     def activate(self) -> None:
@@ -186,8 +188,14 @@ class Renderer:
         return key, prog
 
     def draw_dynamic(self, vertices: np.ndarray, materials: np.ndarray | None,
-                     segments: list) -> None:
-        """Draw a batch from immediate mode or client arrays (uploaded to the stream buffers)."""
+                     segments: list, content_key=None) -> None:
+        """Draw a batch from immediate mode or client arrays (uploaded to the stream buffers).
+
+        ``content_key``: a value that determines ``vertices`` and ``segments`` completely (the
+        client arrays' bytes, pointers, current values, mode and range); kept with the upload,
+        so that :meth:`redraw_stream` can draw the same batch again without uploading it.
+        """
+        self._stream_content = None
         if not segments or not len(vertices):
             return
         # Segments that are a contiguous run of the vertices (P.identity) are drawn unindexed;
@@ -200,6 +208,21 @@ class Renderer:
         elif indexed:
             all_idx = np.concatenate(indexed).astype(np.int32, copy=False)
         self.stream.upload(vertices, all_idx, materials)
+        if content_key is not None and materials is None:
+            self._stream_content = (content_key, vertices, segments, direct)
+        self._draw_stream(vertices, materials, segments, direct)
+
+    def redraw_stream(self, content_key) -> bool:
+        """Draw the last dynamic batch again from the stream buffers, without uploading it, if
+        it was uploaded with ``content_key`` and nothing has been uploaded since; else False."""
+        held = self._stream_content
+        if held is None or held[0] != content_key:
+            return False
+        _key, vertices, segments, direct = held
+        self._draw_stream(vertices, None, segments, direct)
+        return True
+
+    def _draw_stream(self, vertices, materials, segments, direct) -> None:
         first = 0
         for (base, idx, edges), vertex_first in zip(segments, direct):
             n = len(idx)
