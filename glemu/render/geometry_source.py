@@ -47,8 +47,16 @@ class _Buffers:
         self.vbo = self.mbo = self.ibo = self.ebo = None
 
 
+#: Batches at least this large orphan the stream buffer before writing (a fresh store, so a GPU
+#: still reading the last batch is not waited for); smaller ones are written in place: drivers
+#: copy small updates aside, and on llvmpipe, which reads vertices during the draw call, an
+#: orphan costs ~25 us a draw (glBufferData reallocates and revalidates the vertex arrays).
+ORPHAN_MIN_BYTES = 64 * 1024
+
+
 class StreamSource(_Buffers):
-    """Buffers reused for every dynamic batch: grown when too small, orphaned and rewritten."""
+    """Buffers reused for every dynamic batch: grown when too small, rewritten (large batches
+    orphan the old store first)."""
 
     def __init__(self, mgl: moderngl.Context) -> None:
         super().__init__(mgl)
@@ -65,7 +73,7 @@ class StreamSource(_Buffers):
             setattr(self, attr, self.mgl.buffer(reserve=size, dynamic=True))
             self._drop_vaos()
             buf = getattr(self, attr)
-        else:
+        elif nbytes >= ORPHAN_MIN_BYTES:
             buf.orphan(buf.size)
         buf.write(data)
         self.uploads += 1
