@@ -85,6 +85,11 @@ class ImmediateRecorder:
         self.base_color: tuple = (1.0, 1.0, 1.0, 1.0)
         self.base_tex: tuple = (0.0, 0.0, 0.0, 1.0)
         self.base_edge = True
+        #: every list reset() empties (the same objects for the recorder's life: glemu.GL
+        #: binds their methods once)
+        self._lists = (self.verts, self.normal_idx, self.normal_val, self.color_idx,
+                       self.color_val, self.tex_idx, self.tex_val, self.edge_idx,
+                       self.edge_val, self.material_events, self.runs)
 
     # -- block structure -------------------------------------------------------------------
     def begin(self, mode: int, normal, color, tex, edge: bool) -> None:
@@ -140,8 +145,12 @@ class ImmediateRecorder:
             vertices[:, POS] = np.fromiter(self.verts, np.float32, 4 * n).reshape(n, 4)
             _expand_into(vertices[:, NRM], n, self.base_normal, self.normal_idx,
                          self.normal_val, 3)
-            _expand_into(vertices[:, COL], n, self.base_color, self.color_idx, self.color_val, 4)
-            _expand_into(vertices[:, TEX], n, self.base_tex, self.tex_idx, self.tex_val, 4)
+            if self.color_idx or self.tex_idx:
+                _expand_into(vertices[:, COL], n, self.base_color, self.color_idx,
+                             self.color_val, 4)
+                _expand_into(vertices[:, TEX], n, self.base_tex, self.tex_idx, self.tex_val, 4)
+            else:  # both constant: one broadcast (COL and TEX are adjacent)
+                vertices[:, COL.start:TEX.stop] = (*self.base_color, *self.base_tex)
         materials = None
         if self.material_events and n:
             materials = self._expand_materials(n, front_material, back_material)
@@ -193,8 +202,6 @@ class ImmediateRecorder:
     def reset(self) -> None:
         self.open = False
         self.active = False
-        self.verts.clear()
-        for lst in (self.normal_idx, self.normal_val, self.color_idx, self.color_val,
-                    self.tex_idx, self.tex_val, self.edge_idx, self.edge_val,
-                    self.material_events, self.runs):
-            lst.clear()
+        for lst in self._lists:
+            if lst:
+                lst.clear()
