@@ -150,9 +150,9 @@ class Timing:
 
 @dataclass
 class Config:
-    rounds: int = 5
-    round_seconds: float = 0.5  # per implementation and round (at least one frame)
-    max_frames: int = 60  # per implementation, all rounds together
+    rounds: int = 8  # short turns: load from other processes touches all implementations
+    round_seconds: float = 0.3  # per implementation and round (at least one frame)
+    max_frames: int = 80  # per implementation, all rounds together
     warmup: int = 2
     memory_frames: int = 2
 
