@@ -245,3 +245,74 @@ def test_draw_arrays_redraw_sees_data_changed_in_place(diff):
     d = diff.compare(scene)
     d.assert_close(max_pixels=0, min_drawn=300)
     assert (d.actual[..., 2] > 200).sum() > 50  # the last colour reached the redraws
+
+
+def _material_chart(gl, two_side=False, color_material=False):
+    _lit(gl)
+    if two_side:
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+    if color_material:
+        gl.glColorMaterial(gl.GL_FRONT, gl.GL_DIFFUSE)
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+    for i in range(12):
+        x, y = -0.95 + 0.32 * (i % 6), -0.9 + 0.9 * (i // 6)
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.1 + 0.07 * i, 0.9 - 0.07 * i, 0.4, 1.0))
+        gl.glMaterialfv(gl.GL_BACK, gl.GL_DIFFUSE, (0.9, 0.1 + 0.05 * i, 0.2, 1.0))
+        gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_AMBIENT, (0.02 * i, 0.1, 0.1, 1.0))
+        gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 5.0 + 10 * i)
+        if color_material:
+            gl.glColor3f(0.5, 0.08 * i, 0.3)
+        gl.glBegin(gl.GL_TRIANGLES if i % 2 else gl.GL_QUADS)
+        gl.glNormal3f(0.1 * (i % 3 - 1), 0.2, 0.97)
+        corners = ((0, 0), (0.28, 0), (0.28, 0.8), (0, 0.8))
+        if i % 4 == 1:  # clockwise: the back face shows under two-sided lighting
+            corners = corners[::-1]
+        for dx, dy in corners[: 3 if i % 2 else 4]:
+            gl.glVertex2f(x + dx, y + dy)
+        gl.glEnd()
+    gl.glDisable(gl.GL_COLOR_MATERIAL)
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 0)
+
+
+@pytest.mark.parametrize("two_side,color_material", [(False, False), (True, False),
+                                                     (False, True)])
+def test_materials_between_small_blocks_join_one_batch(diff, two_side, color_material):
+    """glMaterial between the glBegin/glEnd blocks of a small pending batch becomes a
+    per-vertex material event: the blocks are drawn together, lit as Mesa lights them."""
+    r = diff.glemu.renderer
+    before = r.draw_calls
+    d = diff.compare(lambda gl: _material_chart(gl, two_side, color_material))
+    assert r.draw_calls - before == 1  # twelve objects, one draw
+    d.assert_close(max_pixels=0, min_drawn=600)
+    # and the material state afterwards is the last one set, as on Mesa
+    gl = diff.egl
+    diff.glemu.reset()
+    _material_chart(gl, two_side, color_material)
+    assert np.allclose(gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT), (0.22, 0.1, 0.1, 1.0))
+    assert float(np.ravel(gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_SHININESS))[0]) == pytest.approx(115.0)
+
+
+def test_materials_after_a_large_batch_draw_it_first(diff):
+    """Past the size limit a glMaterial draws the pending batch, as any state change does."""
+    import glemu.GL._immediate as IMM
+
+    def scene(gl):
+        _lit(gl)
+        _triangles(gl)
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.9, 0.2, 0.2, 1.0))
+        gl.glBegin(gl.GL_TRIANGLES)
+        for x, y in ((0.3, -0.9), (0.9, -0.9), (0.6, -0.4)):
+            gl.glNormal3f(0.0, 0.0, 1.0)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+
+    limit = IMM._MATERIAL_BATCH_MAX_VERTICES
+    IMM._MATERIAL_BATCH_MAX_VERTICES = 4
+    try:
+        r = diff.glemu.renderer
+        before = r.draw_calls
+        d = diff.compare(scene)
+        assert r.draw_calls - before == 2
+    finally:
+        IMM._MATERIAL_BATCH_MAX_VERTICES = limit
+    d.assert_close(max_pixels=0, min_drawn=300)

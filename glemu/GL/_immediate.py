@@ -307,9 +307,26 @@ def glEdgeFlagv(flag):
 
 
 # -- glMaterial (legal between glBegin and glEnd) ----------------------------------------------------
+#: A glMaterial between the glBegin/glEnd blocks of a pending batch of at most this many
+#: vertices joins the batch as a per-vertex material event (as inside glBegin/glEnd) instead of
+#: drawing the batch: small objects of different materials become one draw.  Larger batches are
+#: drawn first (per-vertex materials cost 34 floats a vertex).
+_MATERIAL_BATCH_MAX_VERTICES = 4096
+_GL_PHONG_WIN = 0x80EA
+
+
+def _joins_batch(ctx) -> bool:
+    """Whether a glMaterial now is recorded into the pending batch (see above).  Not under
+    GL_PHONG_WIN, whose per-fragment path would interpolate the per-vertex material."""
+    if ctx.compiling is not None:
+        return True
+    return (len(_verts) <= 4 * _MATERIAL_BATCH_MAX_VERTICES
+            and ctx.state.lighting.shade_model != _GL_PHONG_WIN)
+
+
 def _material(name, face, pname, params, scalar):
     ctx = _ctx()
-    if _rec.active or (_rec.open and ctx.compiling is not None):
+    if _rec.active or (_rec.open and _joins_batch(ctx)):
         try:
             return L.material_in_begin(ctx, face, pname, params, scalar)
         except Exception as e:  # GLErrorCode
