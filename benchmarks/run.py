@@ -97,10 +97,11 @@ def targets(results: dict[str, dict]) -> list[dict]:
         add("soak", "GPU objects at the end == at the check frame",
             s["gpu_objects_end"] == s["gpu_objects_at_check"],
             s["gpu_objects_end"] == s["gpu_objects_at_check"])
-    d = glemu("per_draw")
-    if d:
-        v = d["python_per_draw_s"] * 1e6
-        add("per_draw", "Python time per draw <= 20 us", v, v <= 20.0, "us")
+    for name in ("per_draw", "per_draw_matrix"):
+        d = glemu(name)
+        if d:
+            v = d["python_per_draw_s"] * 1e6
+            add(name, "Python time per draw <= 20 us", v, v <= 20.0, "us")
     return out
 
 

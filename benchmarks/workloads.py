@@ -477,6 +477,51 @@ def per_draw_plain(pc, p: Params):
     return frame
 
 
+def per_draw_matrix_scene(gl, glu, p: Params):
+    """The same small draws, each under its own glPushMatrix / glTranslatef / glPopMatrix: a
+    transform change between draws, which no batching can absorb."""
+    s = p.size or 256
+    gl.glViewport(0, 0, s, s)
+    one_light(gl, (0.0, 0.0, 1.0, 0.0))
+    tris = _small_triangles(_small_draws(p))
+    n3, v3 = gl.glNormal3f, gl.glVertex3f
+    TRI = gl.GL_TRIANGLES
+    begin, end, push, pop, tr = (gl.glBegin, gl.glEnd, gl.glPushMatrix, gl.glPopMatrix,
+                                 gl.glTranslatef)
+    local = [(tri[0][3:5], [(nx, ny, nz, x - tri[0][3], y - tri[0][4], z)
+                            for nx, ny, nz, x, y, z in tri]) for tri in tris]
+
+    def frame():
+        clear(gl)
+        for (ox, oy), tri in local:
+            push()
+            tr(ox, oy, 0.0)
+            begin(TRI)
+            for nx, ny, nz, x, y, z in tri:
+                n3(nx, ny, nz)
+                v3(x, y, z)
+            end()
+            pop()
+    return frame
+
+
+def per_draw_matrix_plain(pc, p: Params):
+    tris = np.array(_small_triangles(_small_draws(p)), dtype=np.float32)
+    origin = tris[:, 0, 3:6].copy()
+    local = tris.copy()
+    local[:, :, 3:6] -= origin[:, None, :]
+    flat = local.reshape(-1, 6)
+    vao, _n = pc.mesh_vao(flat[:, 3:], flat[:, :3], ortho=True, light=(0.0, 0.0, 1.0, 0.0))
+    offsets = [tuple(o) for o in origin.tolist()]
+
+    def frame():
+        pc.clear()
+        for i, o in enumerate(offsets):
+            pc.set_model(translate=o)
+            vao.render(vertices=3, first=3 * i)
+    return frame
+
+
 WORKLOADS = [
     Workload("immediate", "1. immediate mode, 60k lit vertices / frame", immediate_scene,
              plain=immediate_plain, vertices=lambda p: p.n(60_000, 6)),
@@ -499,8 +544,11 @@ WORKLOADS = [
              tags={"texture"}),
     Workload("soak", "8. soak: small immediate scene, many frames", soak_scene, size=128,
              tags={"soak"}),
-    Workload("per_draw", "9. per-draw: 1000 small lit draws, glMaterial between each",
+    Workload("per_draw", "9a. per-draw: 1000 small lit draws, glMaterial between each",
              per_draw_scene, plain=per_draw_plain, draws=_small_draws),
+    Workload("per_draw_matrix", "9b. per-draw: 1000 small lit draws, each glPushMatrix / "
+             "glTranslatef / glPopMatrix", per_draw_matrix_scene, plain=per_draw_matrix_plain,
+             draws=_small_draws),
 ]
 
 
