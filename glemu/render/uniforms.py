@@ -34,11 +34,23 @@ def transform_block(state: GLState) -> bytes:
     inv = glm.inverse(mv)
     r = math.sqrt(inv[0][2] ** 2 + inv[1][2] ** 2 + inv[2][2] ** 2)
     rescale = 1.0 / r if r > 0.0 else 1.0
-    planes = b"".join(_F4.pack(*p) for p in t.clip_planes)
+    planes = _plane_bytes(t)
     misc = _F4.pack(rescale, state.point.size, 0.0, 0.0)
     # glm's to_bytes() is column-major, as GL wants (bytes(m) would be row-major).
     return b"".join((mv.to_bytes(), t.projection.top.to_bytes(), nm.to_bytes(),
                      t.texture.top.to_bytes(), planes, misc))
+
+
+_planes_cache: list = [None, None, b""]  # transform state, its clip serial, the bytes
+
+
+def _plane_bytes(t) -> bytes:
+    """The eight clip planes, std140; rebuilt only when glClipPlane changed them (every change
+    bumps ``clip_serial``), not for every matrix change."""
+    c = _planes_cache
+    if c[0] is not t or c[1] != t.clip_serial:
+        c[:] = [t, t.clip_serial, b"".join(_F4.pack(*p) for p in t.clip_planes)]
+    return c[2]
 
 
 def _light_bytes(L: Light) -> bytes:
