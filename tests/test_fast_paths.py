@@ -112,9 +112,10 @@ def test_identity_runs_are_the_general_indices():
 @pytest.mark.parametrize("idx", [[0, 4, 8], [0, 4, 4], [0, 8], [4, 8, 12], [], [0, 4, 8, 12]])
 def test_event_expansion_fast_path_matches_general(idx):
     n = 3
-    vals = [float(v) for v in range(3 * len(idx))]
+    vals = [0.1 * v for v in range(3 * len(idx))]
+    events = [x for k, at in enumerate(idx) for x in (at, *vals[3 * k:3 * k + 3])]
     out = np.empty((n, 3), np.float32)
-    IM._expand_into(out, n, (9.0, 9.0, 9.0), list(idx), vals, 3)
+    IM._expand_into(out, n, (9.0, 9.0, 9.0), events, 3)
     expected = np.broadcast_to(IM._expand(n, (9.0, 9.0, 9.0), list(idx), vals, 3), (n, 3))
     assert np.array_equal(out, expected)
 

@@ -15,12 +15,9 @@ from glemu.geometry.primitives import PRIMITIVE_MODES
 _rec = RECORDER
 _verts = _rec.verts
 _vext = _verts.extend
-_n_idx = _rec.normal_idx.append
-_n_val = _rec.normal_val.extend
-_c_idx = _rec.color_idx.append
-_c_val = _rec.color_val.extend
-_t_idx = _rec.tex_idx.append
-_t_val = _rec.tex_val.extend
+_n_ev = _rec.normal_ev.extend
+_c_ev = _rec.color_ev.extend
+_t_ev = _rec.tex_ev.extend
 _e_idx = _rec.edge_idx.append
 _e_val = _rec.edge_val.append
 
@@ -104,8 +101,7 @@ glVertex4dv = glVertex4iv = glVertex4sv = glVertex4fv
 # -- normals -------------------------------------------------------------------------------------
 def glNormal3f(x, y, z):
     if _rec.open:
-        _n_idx(len(_verts))
-        _n_val((x, y, z))
+        _n_ev((len(_verts), x, y, z))
     else:
         _ctx().state.current.normal = (x, y, z)
 
@@ -163,8 +159,7 @@ def glNormal3iv(v):
 # -- colours -------------------------------------------------------------------------------------
 def glColor4f(r, g, b, a):
     if _rec.open:
-        _c_idx(len(_verts))
-        _c_val((r, g, b, a))
+        _c_ev((len(_verts), r, g, b, a))
     else:
         ctx = _ctx()
         ctx.state.current.color = (r, g, b, a)
@@ -174,8 +169,7 @@ def glColor4f(r, g, b, a):
 
 def glColor3f(r, g, b):
     if _rec.open:
-        _c_idx(len(_verts))
-        _c_val((r, g, b, 1.0))
+        _c_ev((len(_verts), r, g, b, 1.0))
     else:
         glColor4f(r, g, b, 1.0)
 
@@ -255,8 +249,7 @@ glColor3uiv, glColor4uiv = _vec_form(glColor3ui, 3), _vec_form(glColor4ui, 4)
 # -- texture coordinates ---------------------------------------------------------------------------
 def glTexCoord4f(s, t, r, q):
     if _rec.open:
-        _t_idx(len(_verts))
-        _t_val((s, t, r, q))
+        _t_ev((len(_verts), s, t, r, q))
     else:
         _ctx().state.current.texcoord = (s, t, r, q)
 
@@ -267,8 +260,7 @@ def glTexCoord1f(s):
 
 def glTexCoord2f(s, t):
     if _rec.open:
-        _t_idx(len(_verts))
-        _t_val((s, t, 0.0, 1.0))
+        _t_ev((len(_verts), s, t, 0.0, 1.0))
     else:
         _ctx().state.current.texcoord = (s, t, 0.0, 1.0)
 

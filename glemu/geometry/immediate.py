@@ -1,8 +1,9 @@
 """Immediate mode (GL 2.1 specification, section 2.6): glBegin / glEnd recorded into arrays.
 
 glVertex appends four floats to a flat list; glNormal, glColor, glTexCoord, glEdgeFlag and
-glMaterial inside a block record *events* (the vertex count at that moment and the value), so a
-vertex costs one list extend however many attributes are current.  When the batch is flushed (a
+glMaterial inside a block record *events* (the vertex count at that moment and the value - for
+normals, colours and texture coordinates both in one list extend), so a vertex costs one list
+extend however many attributes are current.  When the batch is flushed (a
 state change, a query, a frame's end), the events are expanded per vertex with numpy: vertex i
 gets the value of the last event at or before it, or the value current when the batch began.
 
@@ -21,39 +22,40 @@ from glemu.geometry.vertices import COL, MATERIAL_STRIDE, NRM, POS, STRIDE, TEX
 _MATERIAL_OFFSETS = {"ambient": 0, "diffuse": 4, "specular": 8, "emission": 12, "shininess": 16}
 
 
-_STEP4: list[int] = []  # 0, 4, 8 ...: the event positions of "one event before each vertex"
+_STEP4 = np.zeros(0)  # 0, 4, 8 ... (float64): the event positions "one before each vertex"
 
 
-def _one_per_vertex(idx: list, n: int) -> bool:
-    """Whether the events are exactly one just before each of the ``n`` vertices (idx are
-    float counts, 4 per vertex), the usual glNormal + glVertex pattern."""
-    if len(idx) != n or idx[-1] != 4 * (n - 1):
-        return False
+def _steps(n: int) -> np.ndarray:
+    global _STEP4
     if len(_STEP4) < n:
-        _STEP4[:] = range(0, 8 * n, 4)
-    return idx == _STEP4[:n]
+        _STEP4 = np.arange(0, 8 * n, 4, dtype=np.float64)
+    return _STEP4[:n]
 
 
-def _expand_into(out: np.ndarray, n: int, base: Sequence[float], idx: list, vals: list,
+def _expand_into(out: np.ndarray, n: int, base: Sequence[float], events: list,
                  width: int) -> None:
     """Per-vertex values from events, written to ``out`` (n, width): vertex i gets the value of
     the last event at or before it, or ``base`` (current when the batch began) before the
-    first.  ``idx`` are float counts at event time (4 per vertex)."""
-    if not idx:
+    first.  ``events`` is flat: per event the float count at event time (4 per vertex), then
+    the ``width`` values."""
+    if not events:
         out[:] = base
         return
-    if _one_per_vertex(idx, n):
-        out[:] = np.fromiter(vals, np.float32, len(vals)).reshape(n, width)
+    ev = np.fromiter(events, np.float64, len(events)).reshape(-1, width + 1)
+    at = ev[:, 0]
+    if len(at) == n and at[-1] == 4 * (n - 1) and np.array_equal(at, _steps(n)):
+        out[:] = ev[:, 1:]  # one event just before each vertex: glNormal + glVertex
         return
-    out[:] = _expand(n, base, idx, vals, width)
+    out[:] = _expand(n, base, at, ev[:, 1:], width)
 
 
-def _expand(n: int, base: Sequence[float], idx: list, vals: list, width: int) -> np.ndarray:
-    """The general case of :func:`_expand_into`, as a new (n, width) array."""
-    if not idx:
+def _expand(n: int, base: Sequence[float], idx, vals, width: int) -> np.ndarray:
+    """The general case of :func:`_expand_into`, as a new (n, width) array: ``idx`` the event
+    times (float counts, 4 per vertex), ``vals`` their values (flat or (events, width))."""
+    if not len(idx):
         return np.asarray(base, dtype=np.float32)
     at = np.asarray(idx, dtype=np.int64) // 4
-    values = np.asarray(vals, dtype=np.float32).reshape(-1, width)
+    values = np.asarray(vals, dtype=np.float32).reshape(-1, width)  # float64 -> float32 too
     # Value k applies from vertex at[k] until the next event; the base applies before at[0].
     starts = np.concatenate(([0], at))
     ends = np.concatenate((at, [n]))
@@ -70,12 +72,10 @@ class ImmediateRecorder:
         self.open = False  # a batch is pending (since its first glBegin)
         self.mode = 0
         self.verts: list[float] = []
-        self.normal_idx: list[int] = []
-        self.normal_val: list[float] = []
-        self.color_idx: list[int] = []
-        self.color_val: list[float] = []
-        self.tex_idx: list[int] = []
-        self.tex_val: list[float] = []
+        # attribute events, flat: the float count of ``verts`` then the values, per event
+        self.normal_ev: list[float] = []
+        self.color_ev: list[float] = []
+        self.tex_ev: list[float] = []
         self.edge_idx: list[int] = []
         self.edge_val: list[float] = []
         self.material_events: list[tuple[int, tuple[int, ...], str, tuple[float, ...]]] = []
@@ -87,8 +87,7 @@ class ImmediateRecorder:
         self.base_edge = True
         #: every list reset() empties (the same objects for the recorder's life: glemu.GL
         #: binds their methods once)
-        self._lists = (self.verts, self.normal_idx, self.normal_val, self.color_idx,
-                       self.color_val, self.tex_idx, self.tex_val, self.edge_idx,
+        self._lists = (self.verts, self.normal_ev, self.color_ev, self.tex_ev, self.edge_idx,
                        self.edge_val, self.material_events, self.runs)
 
     # -- block structure -------------------------------------------------------------------
@@ -123,13 +122,13 @@ class ImmediateRecorder:
 
     # -- current values as the last events left them -----------------------------------------
     def last_normal(self):
-        return tuple(self.normal_val[-3:]) if self.normal_idx else self.base_normal
+        return tuple(self.normal_ev[-3:]) if self.normal_ev else self.base_normal
 
     def last_color(self):
-        return tuple(self.color_val[-4:]) if self.color_idx else self.base_color
+        return tuple(self.color_ev[-4:]) if self.color_ev else self.base_color
 
     def last_tex(self):
-        return tuple(self.tex_val[-4:]) if self.tex_idx else self.base_tex
+        return tuple(self.tex_ev[-4:]) if self.tex_ev else self.base_tex
 
     def last_edge(self) -> bool:
         return bool(self.edge_val[-1]) if self.edge_idx else self.base_edge
@@ -143,12 +142,10 @@ class ImmediateRecorder:
         vertices = np.empty((n, STRIDE), dtype=np.float32)
         if n:
             vertices[:, POS] = np.fromiter(self.verts, np.float32, 4 * n).reshape(n, 4)
-            _expand_into(vertices[:, NRM], n, self.base_normal, self.normal_idx,
-                         self.normal_val, 3)
-            if self.color_idx or self.tex_idx:
-                _expand_into(vertices[:, COL], n, self.base_color, self.color_idx,
-                             self.color_val, 4)
-                _expand_into(vertices[:, TEX], n, self.base_tex, self.tex_idx, self.tex_val, 4)
+            _expand_into(vertices[:, NRM], n, self.base_normal, self.normal_ev, 3)
+            if self.color_ev or self.tex_ev:
+                _expand_into(vertices[:, COL], n, self.base_color, self.color_ev, 4)
+                _expand_into(vertices[:, TEX], n, self.base_tex, self.tex_ev, 4)
             else:  # both constant: one broadcast (COL and TEX are adjacent)
                 vertices[:, COL.start:TEX.stop] = (*self.base_color, *self.base_tex)
         materials = None
