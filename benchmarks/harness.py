@@ -93,6 +93,12 @@ class GlemuImpl:
         self.ctx.release()
 
 
+class GlemuRefImpl(GlemuImpl):
+    """glemu drawing a workload's reference scene (``Workload.reference``)."""
+
+    name = "ref"
+
+
 class MesaImpl:
     name = "mesa"
 
@@ -173,6 +179,10 @@ def _start(impl_cls, workload: Workload, p: Params):
     try:
         if impl.name == "plain":
             frame = workload.plain(impl.pc, p)
+        elif impl.name == "ref":
+            from benchmarks.workloads import by_name
+
+            frame = by_name([workload.reference])[0].scene(impl.gl, impl.glu, p)
         else:
             frame = workload.scene(impl.gl, impl.glu, p)
     except Exception as exc:
@@ -211,6 +221,8 @@ def run_workload(workload: Workload, p: Params, cfg: Config) -> dict:
         impl_classes.append(MesaImpl)
     if workload.plain is not None:
         impl_classes.append(PlainImpl)
+    if workload.reference is not None:
+        impl_classes.append(GlemuRefImpl)
     result: dict = {"name": workload.name, "title": workload.title, "note": workload.note,
                     "size": workload.frame_size(p), "impls": {}, "skipped": {}}
     if workload.name == "state_churn":

@@ -42,6 +42,9 @@ def add_ratios(res: dict) -> None:
     g = impls.get("glemu", {}).get("median_s")
     res["glemu_vs_mesa"] = _ratio(g, impls.get("mesa", {}).get("median_s"))
     res["glemu_vs_plain"] = _ratio(g, impls.get("plain", {}).get("median_s"))
+    ref = impls.get("ref", {}).get("median_s")
+    if g is not None and ref:  # Phong workloads: their time over the Gouraud scene's
+        res["phong_vs_gouraud"] = g / ref
 
 
 def targets(results: dict[str, dict]) -> list[dict]:
@@ -80,14 +83,13 @@ def targets(results: dict[str, dict]) -> list[dict]:
         spheres = r.get("spheres", 24)
         add("state_churn", f"uniform uploads/frame <= 2 per sphere ({2 * spheres})",
             pf["uniform_uploads"], pf["uniform_uploads"] <= 2 * spheres)
-    g, p = glemu("fill_gouraud"), glemu("fill_phong")
-    if g and p:
-        v = p["median_s"] / g["median_s"]
-        add("fill_phong", "Phong fill time <= 2x Gouraud", v, v <= 2.0, "x")
-    g, p = glemu("lights8_gouraud"), glemu("lights8_phong")
-    if g and p:
-        v = p["median_s"] / g["median_s"]
-        add("lights8_phong", "(no target) Phong time / Gouraud, 8 lights", v, None, "x")
+    for name, text, limit in (("fill_phong", "Phong fill time <= 2x Gouraud", 2.0),
+                              ("lights8_phong", "(no target) Phong time / Gouraud, 8 lights",
+                               None)):
+        r = results.get(name)
+        if r and r.get("phong_vs_gouraud") is not None:
+            v = r["phong_vs_gouraud"]
+            add(name, text, v, None if limit is None else v <= limit, "x")
     s = glemu("soak")
     if s:
         add("soak", "Python heap growth after the check frame (tracemalloc)",
@@ -114,7 +116,7 @@ def print_table(results: list[dict], file=None) -> None:
     print("-" * len(hdr), file=file)
     for res in results:
         first = True
-        for name in ("glemu", "mesa", "plain"):
+        for name in ("glemu", "mesa", "plain", "ref"):
             e = res["impls"].get(name)
             label = res["name"] if first else ""
             if e is None:

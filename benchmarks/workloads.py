@@ -46,6 +46,9 @@ class Workload:
     #: the unit of ``rate`` in the table (vertices per frame), when meaningful
     vertices: Callable[[Params], int] | None = None
     tags: set = field(default_factory=set)
+    #: another workload whose glemu scene runs in the same rounds, as implementation "ref"
+    #: (Phong against Gouraud: a ratio of two glemu scenes, taken interleaved)
+    reference: str | None = None
 
     def frame_size(self, p: Params) -> int:
         return p.size or self.size
@@ -534,12 +537,13 @@ WORKLOADS = [
     Workload("fill_gouraud", "5a. fill: 8 full-screen lit quads at 512x512, Gouraud",
              _fill_scene(False), size=512, plain=fill_plain),
     Workload("fill_phong", "5b. fill: the same, glShadeModel(GL_PHONG_WIN)", _fill_scene(True),
-             size=512, mesa=False, note="GL_PHONG_WIN is glemu's; Mesa has no per-pixel path"),
+             size=512, mesa=False, reference="fill_gouraud",
+             note="GL_PHONG_WIN is glemu's (Mesa has no per-pixel path); ref = the Gouraud scene"),
     Workload("lights8_gouraud", "6a. 8 positional spot lights, 60k-vertex list, Gouraud",
              _lights8_scene(False)),
     Workload("lights8_phong", "6b. 8 positional spot lights, 60k-vertex list, Phong",
-             _lights8_scene(True), mesa=False,
-             note="GL_PHONG_WIN is glemu's; Mesa has no per-pixel path"),
+             _lights8_scene(True), mesa=False, reference="lights8_gouraud",
+             note="GL_PHONG_WIN is glemu's (Mesa has no per-pixel path); ref = the Gouraud scene"),
     Workload("textured_fog", "7. lit, textured, fogged 20k-vertex list x 4", textured_fog_scene,
              tags={"texture"}),
     Workload("soak", "8. soak: small immediate scene, many frames", soak_scene, size=128,

@@ -31,7 +31,7 @@ def test_workload_runs_on_each_implementation(results, name):
         assert res["skipped"]["glemu"].startswith("not emulated yet"), res["skipped"]
         return
     expected = {"glemu"} | ({"mesa"} if w.mesa and name != "soak" else set()) | (
-        {"plain"} if w.plain else set())
+        {"plain"} if w.plain else set()) | ({"ref"} if w.reference else set())
     assert set(res["impls"]) == expected
     for impl, e in res["impls"].items():
         assert e["median_s"] > 0.0, impl
@@ -66,7 +66,7 @@ def test_targets_table_and_json(results, tmp_path, capsys):
     tlist = run.targets(results)
     names = {t["workload"] for t in tlist}
     assert {"immediate", "display_list", "vertex_arrays", "state_churn", "fill_phong", "soak",
-            "per_draw"} <= names
+            "per_draw", "per_draw_matrix", "lights8_phong"} <= names
     run.print_table(list(results.values()))
     run.print_targets(tlist)
     out = capsys.readouterr().out
