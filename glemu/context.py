@@ -286,14 +286,24 @@ class Context:
         rec.open = True
         rec.base_normal, rec.base_color, rec.base_tex = DL.NAN3, DL.NAN4, DL.NAN4
 
-    def _make_geometry(self, vertices, materials, segments) -> DL.GeometryItem:
+    def _make_geometry(self, vertices, materials, segments,
+                       clip_dependent_quads: bool = False) -> DL.GeometryItem:
+        """Upload geometry once.  Display lists split GL_QUADS along v1-v3 always, as Mesa
+        compiles them; ``clip_dependent_quads`` keeps the split immediate-mode draws use
+        (v0-v2 unless the draw needs clipping), for geometry drawn outside lists."""
         from glemu.render.geometry_source import StaticSource
 
         idx_parts, segs, first = [], [], 0
-        for base, idx, edges in segments:
+        for base, idx, edges, alt in segments:
             idx_parts.append(idx)
-            segs.append((base, first, len(idx), edges))
+            seg_first = first
             first += len(idx)
+            alt_first = None
+            if alt is not None and clip_dependent_quads:
+                idx_parts.append(alt)
+                alt_first = first
+                first += len(alt)
+            segs.append((base, seg_first, len(idx), edges, alt_first))
         indices = np.concatenate(idx_parts) if idx_parts else np.empty(0, np.int32)
         inherit = DL.inherited_rows(vertices)
         filled = vertices

@@ -13,14 +13,9 @@ _INDEX_TYPES = {int(E.GL_UNSIGNED_BYTE): np.uint8, int(E.GL_UNSIGNED_SHORT): np.
 
 
 def _segments(mode: int, count: int, edge_flags: np.ndarray | None, remap=None) -> list:
-    base = P.BASE[mode]
-    idx = P.indices(mode, count)
-    edges = P.polygon_edges(mode, count)
-    if edges is not None and edge_flags is not None:
-        edges = edges & edge_flags[idx.reshape(-1, 3)]
-    if remap is not None:
-        idx = remap[idx]
-    return [(base, np.ascontiguousarray(idx, dtype=np.int32), edges)]
+    builder = P.SegmentBuilder()
+    builder.add(mode, count, 0, edge_flags, remap)
+    return builder.segments
 
 
 def _current_or_nan(ctx):

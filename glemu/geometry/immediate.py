@@ -105,8 +105,8 @@ class ImmediateRecorder:
     # -- flush ------------------------------------------------------------------------------
     def take(self, front_material, back_material):
         """Build the batch's arrays and reset.  Returns (vertices, materials or None, segments,
-        material events): segments is a list of (base mode, indices, polygon edge flags or
-        None); the material events are for the caller to apply to the material state."""
+        material events): segments as :class:`glemu.geometry.primitives.SegmentBuilder` makes
+        them; the material events are for the caller to apply to the material state."""
         n = len(self.verts) // 4
         vertices = np.empty((n, STRIDE), dtype=np.float32)
         if n:
@@ -118,24 +118,13 @@ class ImmediateRecorder:
         if self.material_events and n:
             materials = self._expand_materials(n, front_material, back_material)
         edge_flags = None
-        if self.edge_idx and n:
+        if (self.edge_idx or not self.base_edge) and n:
             edge_flags = _expand(n, (1.0 if self.base_edge else 0.0,), self.edge_idx,
                                  self.edge_val, 1).reshape(n) > 0.5
-        segments = []
+        builder = P.SegmentBuilder()
         for mode, first, count in self.runs:
-            base = P.BASE[mode]
-            idx = P.indices(mode, count) + np.int32(first)
-            edges = P.polygon_edges(mode, count)
-            if edges is not None and edge_flags is not None:
-                edges = edges & edge_flags[idx.reshape(-1, 3)]
-            if segments and segments[-1][0] == base:
-                prev = segments[-1]
-                merged_edges = None
-                if base == P.GL_TRIANGLES:
-                    merged_edges = np.vstack((prev[2], edges))
-                segments[-1] = (base, np.concatenate((prev[1], idx)), merged_edges)
-            else:
-                segments.append((base, idx, edges))
+            builder.add(mode, count, first, edge_flags)
+        segments = builder.segments
         events = list(self.material_events)
         self.reset()
         return vertices, materials, segments, events

@@ -126,3 +126,66 @@ def polygon_edges(mode: int, n: int) -> np.ndarray | None:
         flags[-1, 1] = True
         flags[0, 2] = True
     return flags
+
+
+@lru_cache(maxsize=512)
+def _quad_alt_cached(count: int) -> np.ndarray:
+    q = np.arange(count // 4, dtype=np.int32) * 4
+    idx = np.stack([q, q + 1, q + 2, q, q + 2, q + 3], axis=1).ravel()
+    idx.setflags(write=False)
+    return idx
+
+
+def smooth_quad_indices(count: int) -> np.ndarray:
+    """GL_QUADS split along v0-v2: (v0, v1, v2), (v0, v2, v3).
+
+    Mesa's llvmpipe splits a quad this way when no vertex of the draw needs clipping, and along
+    v1-v3 (the split :func:`indices` gives, whose last vertex v3 provokes both triangles) when
+    one does.  The choice changes smooth-shaded colours inside the quad, never flat ones, so the
+    renderer uses this split for smooth shading of unclipped draws.
+    """
+    if count <= 4096:
+        return _quad_alt_cached(count)
+    return _quad_alt_cached.__wrapped__(count)
+
+
+class SegmentBuilder:
+    """Consecutive GL primitive runs -> segments of one base type each, in order.
+
+    A segment is ``(base, indices, edges, alt)``: int32 indices of base primitives; for
+    triangles, per-corner polygon edge flags (see :func:`polygon_edges`); ``alt``, when the
+    segment holds GL_QUADS, the same indices with the quads split along v0-v2 (see
+    :func:`smooth_quad_indices`), else None.
+    """
+
+    def __init__(self) -> None:
+        self.segments: list = []
+
+    def add(self, mode: int, count: int, first: int = 0, edge_flags: np.ndarray | None = None,
+            remap: np.ndarray | None = None) -> None:
+        """Add ``count`` vertices of ``mode`` starting at vertex ``first`` (or, with ``remap``,
+        the vertices ``remap[0:count]``); ``edge_flags``: per vertex, glEdgeFlag values."""
+        base = BASE[mode]
+        local = indices(mode, count)
+        if not len(local):
+            return
+        edges = polygon_edges(mode, count)
+        if edges is not None and edge_flags is not None:
+            edges = edges & edge_flags[local.reshape(-1, 3)]
+        alt_local = smooth_quad_indices(count) if mode == GL_QUADS else None
+        if remap is not None:
+            idx = remap[local].astype(np.int32)
+            alt = remap[alt_local].astype(np.int32) if alt_local is not None else None
+        else:
+            idx = local + np.int32(first)
+            alt = alt_local + np.int32(first) if alt_local is not None else None
+        if self.segments and self.segments[-1][0] == base:
+            pbase, pidx, pedges, palt = self.segments[-1]
+            if palt is not None or alt is not None:
+                palt = pidx if palt is None else palt
+                alt = idx if alt is None else alt
+                alt = np.concatenate((palt, alt))
+            merged_edges = np.vstack((pedges, edges)) if base == GL_TRIANGLES else None
+            self.segments[-1] = (base, np.concatenate((pidx, idx)), merged_edges, alt)
+        else:
+            self.segments.append((base, np.ascontiguousarray(idx, dtype=np.int32), edges, alt))

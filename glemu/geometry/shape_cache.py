@@ -48,7 +48,7 @@ class Geometry:
     """A shape in glemu's vertex layout, before upload."""
 
     vertices: np.ndarray  # (n, STRIDE) float32, NaN where the attribute is inherited
-    segments: list  # (base mode, int32 indices, polygon edge flags or None), as _make_geometry
+    segments: list  # as glemu.geometry.primitives.SegmentBuilder makes them
     after: dict  # current values the shape leaves behind: "normal", "texcoord" (GL order)
 
     @property
@@ -62,7 +62,7 @@ def build(prims: list[Primitive]) -> Geometry:
     n = sum(p.count for p in prims)
     v = np.full((n, STRIDE), np.nan, dtype=np.float32)
     v[:, 3] = 1.0
-    segments: list = []
+    builder = P.SegmentBuilder()
     after: dict = {}
     first = 0
     for p in prims:
@@ -80,19 +80,9 @@ def build(prims: list[Primitive]) -> Geometry:
             if k:
                 s, t = (float(x) for x in p.texcoords[-1])
                 after["texcoord"] = (s, t, 0.0, 1.0)
-        base = P.BASE[p.mode]
-        idx = P.indices(p.mode, k) + np.int32(first)
-        edges = P.polygon_edges(p.mode, k)
-        if len(idx):
-            if segments and segments[-1][0] == base:
-                _, pidx, pedges = segments[-1]
-                if base == P.GL_TRIANGLES:
-                    edges = np.vstack((pedges, edges))
-                segments[-1] = (base, np.concatenate((pidx, idx)), edges)
-            else:
-                segments.append((base, idx.astype(np.int32), edges))
+        builder.add(p.mode, k, first)
         first += k
-    return Geometry(v, segments, after)
+    return Geometry(v, builder.segments, after)
 
 
 class Entry:
@@ -103,14 +93,15 @@ class Entry:
         self.item: DL.GeometryItem | None = None
         self.no_edges: list | None = None
         if geometry.segments:
-            self.item = ctx._make_geometry(geometry.vertices, None, geometry.segments)
+            self.item = ctx._make_geometry(geometry.vertices, None, geometry.segments,
+                                           clip_dependent_quads=True)
 
     def segments_without_edges(self) -> list:
         """The item's segments with every polygon edge flagged off (glEdgeFlag(GL_FALSE) before
         the shape: section 3.5.4, polygon-mode outlines and points draw no such edge)."""
         if self.no_edges is None:
-            self.no_edges = [(b, f, c, None if e is None else np.zeros_like(e))
-                             for b, f, c, e in self.item.segments]
+            self.no_edges = [(b, f, c, None if e is None else np.zeros_like(e), a)
+                             for b, f, c, e, a in self.item.segments]
         return self.no_edges
 
     def release(self) -> None:

@@ -100,6 +100,19 @@ class StaticSource(_Buffers):
         self.mbo = mgl.buffer(materials.tobytes()) if materials is not None else None
         self.has_materials = materials is not None
         self.expanded: dict = {}
+        self._clip_key = None
+        self._clip_value = False
+
+    def clip_test(self, state) -> bool:
+        """``renderer.needs_clipping`` for these vertices, cached per transform state."""
+        from glemu.render.renderer import needs_clipping
+
+        t = state.transform
+        key = (t.modelview.serial, t.projection.serial, t.clip_serial, tuple(t.clip_enabled))
+        if key != self._clip_key:
+            self._clip_value = needs_clipping(state, self.vertices[:, 0:4])
+            self._clip_key = key
+        return self._clip_value
 
     def rewrite_vertices(self, vertices: np.ndarray) -> None:
         self.vertices = vertices

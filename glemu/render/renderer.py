@@ -34,6 +34,35 @@ _FACE_BITS = {GL_FRONT: 1, GL_BACK: 2, GL_FRONT_AND_BACK: 3}
 _CULL_FOR_KEEP = {3: None, 1: GL_BACK, 2: GL_FRONT}
 
 
+def needs_clipping(state: GLState, positions: np.ndarray) -> bool:
+    """Whether any vertex lies outside the view volume or behind an enabled clip plane
+    (section 2.12) - what decides how Mesa splits the quads of a draw."""
+    t = state.transform
+    mv = np.array(t.modelview.top.to_list(), dtype=np.float32)  # rows are GL columns
+    pj = np.array(t.projection.top.to_list(), dtype=np.float32)
+    eye = positions @ mv
+    clip = eye @ pj
+    w = clip[:, 3:4]
+    if (np.abs(clip[:, :3]) > w).any():
+        return True
+    for plane, on in zip(t.clip_planes, t.clip_enabled):
+        if on and (eye @ np.asarray(plane, dtype=np.float32) < 0).any():
+            return True
+    return False
+
+
+class _LazyClipTest:
+    """``needs_clipping`` of a batch, computed on first use (only quads ask)."""
+
+    def __init__(self, state: GLState, vertices: np.ndarray) -> None:
+        self._state, self._vertices, self._value = state, vertices, None
+
+    def __bool__(self) -> bool:
+        if self._value is None:
+            self._value = needs_clipping(self._state, self._vertices[:, 0:4])
+        return self._value
+
+
 class Renderer:
     def __init__(self, mgl: moderngl.Context, raw, state: GLState) -> None:
         self.mgl = mgl
@@ -153,31 +182,42 @@ class Renderer:
 
     def draw_dynamic(self, vertices: np.ndarray, materials: np.ndarray | None,
                      segments: list) -> None:
-        """Draw a batch from immediate mode or client arrays (uploaded to the stream buffers)."""
+        """Draw a batch from immediate mode or client arrays (uploaded to the stream buffers).
+        ``segments`` as :class:`glemu.geometry.primitives.SegmentBuilder` makes them."""
         if not segments or not len(vertices):
             return
-        if len(segments) == 1:
-            all_idx = segments[0][1]
-        else:
-            all_idx = np.concatenate([s[1] for s in segments])
+        parts, placed, first = [], [], 0
+        for base, idx, edges, alt in segments:
+            parts.append(idx)
+            seg_first, first = first, first + len(idx)
+            alt_first = None
+            if alt is not None:
+                parts.append(alt)
+                alt_first, first = first, first + len(alt)
+            placed.append((base, seg_first, len(idx), edges, alt_first, idx))
+        all_idx = parts[0] if len(parts) == 1 else np.concatenate(parts)
         self.stream.upload(vertices, np.ascontiguousarray(all_idx, dtype=np.int32), materials)
-        first = 0
-        for base, idx, edges in segments:
-            n = len(idx)
+        clipped = _LazyClipTest(self.state, vertices)
+        for base, seg_first, n, edges, alt_first, idx in placed:
             if n:
-                self._draw(self.stream, base, first, n, materials is not None,
-                           lambda idx=idx, edges=edges: (vertices, idx, materials, edges))
-            first += n
+                self._draw(self.stream, base, seg_first, n, materials is not None,
+                           lambda idx=idx, edges=edges: (vertices, idx, materials, edges),
+                           alt_first, clipped)
 
     def draw_static(self, source: StaticSource, segments: list) -> None:
-        """Draw a display list's geometry: ``segments`` are (base, first, count, edges)."""
-        for base, first, count, edges in segments:
+        """Draw a display list's geometry: ``segments`` are (base, first, count, edges,
+        first index of the smooth-quad split or None)."""
+        clipped = None
+        for base, first, count, edges, alt_first in segments:
             if count:
+                if alt_first is not None and clipped is None:
+                    clipped = source.clip_test(self.state)
                 self._draw(source, base, first, count, source.has_materials,
-                           lambda s=source, f=first, c=count, e=edges: s.expanded_data(f, c, e))
+                           lambda s=source, f=first, c=count, e=edges: s.expanded_data(f, c, e),
+                           alt_first, clipped)
 
     def _draw(self, source: _Buffers, base: int, first: int, count: int,
-              has_materials: bool, expand) -> None:
+              has_materials: bool, expand, alt_first: int | None = None, clipped=None) -> None:
         st = self.state
         pv_mat = has_materials and st.lighting.enabled
         user_cull = self._user_cull_bits()
@@ -187,6 +227,8 @@ class Renderer:
             return
         if base == P.GL_TRIANGLES and user_cull == 3:
             return
+        if alt_first is not None and st.lighting.shade_model != GL_FLAT and not clipped:
+            first = alt_first  # GL_QUADS of an unclipped smooth draw: split as Mesa does
         cull = _CULL_FOR_KEEP[3 & ~user_cull] if base == P.GL_TRIANGLES and user_cull else None
         _key, prog = self._program(pv_mat)
         self.pipeline.apply(st, cull=cull, clip_mask=_key.clip_mask, base_mode=base)
