@@ -1,38 +1,149 @@
-"""Pixel storage modes (GL 2.1 specification, section 3.6.1)."""
+"""Pixel storage, the raster position and pixel rectangles (GL 2.1 specification, sections
+2.13, 3.6 and 3.7): glPixelStore, glPixelZoom, glRasterPos, glWindowPos, glBitmap, glDrawPixels.
+"""
 from __future__ import annotations
 
+import numpy as np
+
 from glemu import _enums as E
-from glemu.commands.errors import GL_INVALID_ENUM, GL_INVALID_VALUE
+from glemu.commands import pixels as PX
 from glemu.GL._immediate import _ctx
 
-_PIXEL_STORE = {int(getattr(E, n)): n for n in (
-    "GL_PACK_SWAP_BYTES", "GL_PACK_LSB_FIRST", "GL_PACK_ROW_LENGTH", "GL_PACK_SKIP_ROWS",
-    "GL_PACK_SKIP_PIXELS", "GL_PACK_ALIGNMENT", "GL_UNPACK_SWAP_BYTES", "GL_UNPACK_LSB_FIRST",
-    "GL_UNPACK_ROW_LENGTH", "GL_UNPACK_SKIP_ROWS", "GL_UNPACK_SKIP_PIXELS",
-    "GL_UNPACK_ALIGNMENT", "GL_PACK_IMAGE_HEIGHT", "GL_PACK_SKIP_IMAGES",
-    "GL_UNPACK_IMAGE_HEIGHT", "GL_UNPACK_SKIP_IMAGES")}
-_ALIGNMENTS = (int(E.GL_PACK_ALIGNMENT), int(E.GL_UNPACK_ALIGNMENT))
 
-
+# -- pixel storage (client state: run at once, never compiled) ------------------------------------
 def glPixelStorei(pname, param):
-    """Recorded for glGet.  glemu's pixel paths take numpy arrays and PyOpenGL-style Python
-    data, which carry their own layout, so only the default row layout is supported: any other
-    value of the row / skip modes raises NotEmulatedError."""
+    return _ctx().call("glPixelStorei", PX.pixel_store, pname, param, False, compiled=False)
+
+
+def glPixelStoref(pname, param):
+    return _ctx().call("glPixelStoref", PX.pixel_store, pname, param, True, compiled=False)
+
+
+def glPixelZoom(xfactor, yfactor):
+    return _ctx().call("glPixelZoom", PX.pixel_zoom, float(xfactor), float(yfactor))
+
+
+# -- the raster position ---------------------------------------------------------------------------
+def _rp(x, y, z=0.0, w=1.0):
+    return _ctx().call("glRasterPos", PX.raster_pos, float(x), float(y), float(z), float(w))
+
+
+def glRasterPos2f(x, y):
+    return _rp(x, y)
+
+
+def glRasterPos3f(x, y, z):
+    return _rp(x, y, z)
+
+
+def glRasterPos4f(x, y, z, w):
+    return _rp(x, y, z, w)
+
+
+def glRasterPos2fv(v):
+    return _rp(v[0], v[1])
+
+
+def glRasterPos3fv(v):
+    return _rp(v[0], v[1], v[2])
+
+
+def glRasterPos4fv(v):
+    return _rp(v[0], v[1], v[2], v[3])
+
+
+def glRasterPos(*args):
+    """PyOpenGL's polymorphic form: 2 to 4 coordinates, or one sequence of them."""
+    if len(args) == 1:
+        args = tuple(args[0])
+    if not 2 <= len(args) <= 4:
+        raise TypeError(f"glRasterPos takes 2, 3 or 4 coordinates, got {len(args)}")
+    return _rp(*args)
+
+
+glRasterPos2d = glRasterPos2i = glRasterPos2s = glRasterPos2f
+glRasterPos3d = glRasterPos3i = glRasterPos3s = glRasterPos3f
+glRasterPos4d = glRasterPos4i = glRasterPos4s = glRasterPos4f
+glRasterPos2dv = glRasterPos2iv = glRasterPos2sv = glRasterPos2fv
+glRasterPos3dv = glRasterPos3iv = glRasterPos3sv = glRasterPos3fv
+glRasterPos4dv = glRasterPos4iv = glRasterPos4sv = glRasterPos4fv
+
+
+def _wp(x, y, z=0.0):
+    return _ctx().call("glWindowPos", PX.window_pos, float(x), float(y), float(z))
+
+
+def glWindowPos2f(x, y):
+    return _wp(x, y)
+
+
+def glWindowPos3f(x, y, z):
+    return _wp(x, y, z)
+
+
+def glWindowPos2fv(v):
+    return _wp(v[0], v[1])
+
+
+def glWindowPos3fv(v):
+    return _wp(v[0], v[1], v[2])
+
+
+glWindowPos2d = glWindowPos2i = glWindowPos2s = glWindowPos2f
+glWindowPos3d = glWindowPos3i = glWindowPos3s = glWindowPos3f
+glWindowPos2dv = glWindowPos2iv = glWindowPos2sv = glWindowPos2fv
+glWindowPos3dv = glWindowPos3iv = glWindowPos3sv = glWindowPos3fv
+
+
+# -- pixel rectangles ----------------------------------------------------------------------------
+def glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap):
+    """``bitmap``: bytes, a uint8 array or a sequence of byte values, rows padded to
+    GL_UNPACK_ALIGNMENT as GL reads client memory (PyOpenGL passes it through)."""
     ctx = _ctx()
-    p = int(pname)
-    if p not in _PIXEL_STORE:
-        return ctx.set_error(GL_INVALID_ENUM, "glPixelStorei", (pname, param))
-    v = int(param)
-    if p in _ALIGNMENTS and v not in (1, 2, 4, 8):
-        return ctx.set_error(GL_INVALID_VALUE, "glPixelStorei", (pname, param))
-    if v < 0:
-        return ctx.set_error(GL_INVALID_VALUE, "glPixelStorei", (pname, param))
-    if p not in _ALIGNMENTS and v != 0:
-        from glemu.error import NotEmulatedError
-
-        raise NotEmulatedError(f"glPixelStorei({_PIXEL_STORE[p]}, {v})")
-    ctx.pixel_store = getattr(ctx, "pixel_store", {})
-    ctx.pixel_store[p] = v
+    w, h = int(width), int(height)
+    bits = PX.unpack_bitmap(ctx, w, h, bitmap) if w > 0 and h > 0 else None
+    return ctx.call("glBitmap", PX.bitmap, w, h, float(xorig), float(yorig), float(xmove),
+                    float(ymove), bits)
 
 
-glPixelStoref = glPixelStorei
+def _rgba_image(ctx, w, h, fmt, gltype, pixels):
+    if pixels is None or w <= 0 or h <= 0:
+        return None
+    if int(fmt) not in PX.COLOR_FORMATS or int(gltype) not in PX.TYPES:
+        return None
+    img = PX.unpack(ctx, w, h, fmt, gltype, pixels)
+    if img.dtype == np.uint8:
+        # 8-bit data keep their exact values (the common case): RGBA8 texels.
+        rgba = np.rint(PX.to_rgba(img.astype(np.float64) / 255.0, fmt) * 255.0)
+        return rgba.astype(np.uint8)
+    # Section 3.6.4 "Final Conversion": colour components are clamped to [0, 1].
+    return np.clip(PX.to_rgba(PX.normalized(img), fmt), 0.0, 1.0).astype(np.float32)
+
+
+def glDrawPixels(width, height, format, type, pixels):
+    ctx = _ctx()
+    w, h = _int(width), _int(height)
+    rgba = _rgba_image(ctx, w, h, format, type, pixels)
+    return ctx.call("glDrawPixels", PX.draw_pixels, w, h, int(format), int(type), rgba)
+
+
+def _int(v) -> int:
+    return int(round(v)) if isinstance(v, float) else int(v)
+
+
+def _draw_typed(gltype, dtype):
+    """PyOpenGL's glDrawPixels{ub,f,...}(format, pixels): width and height are the array's
+    first two dimensions."""
+    def draw(format, pixels):
+        arr = np.asarray(pixels, dtype=dtype)
+        return glDrawPixels(arr.shape[0], arr.shape[1], format, gltype, arr)
+    return draw
+
+
+glDrawPixelsub = _draw_typed(E.GL_UNSIGNED_BYTE, np.uint8)
+glDrawPixelsb = _draw_typed(E.GL_BYTE, np.int8)
+glDrawPixelsus = _draw_typed(E.GL_UNSIGNED_SHORT, np.uint16)
+glDrawPixelss = _draw_typed(E.GL_SHORT, np.int16)
+glDrawPixelsui = _draw_typed(E.GL_UNSIGNED_INT, np.uint32)
+glDrawPixelsi = _draw_typed(E.GL_INT, np.int32)
+glDrawPixelsf = _draw_typed(E.GL_FLOAT, np.float32)

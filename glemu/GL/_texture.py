@@ -1,1 +1,229 @@
-"""Texture objects and images (GL 2.1 specification, section 3.8).  (Being built.)"""
+"""Texture objects, images, parameters and environment (GL 2.1 specification, section 3.8),
+with PyOpenGL's argument conventions and return types."""
+from __future__ import annotations
+
+import numpy as np
+
+from glemu import _enums as E
+from glemu.commands import pixels as PX
+from glemu.commands import texture as TX
+from glemu.GL._immediate import _ctx
+
+_INT_PNAMES_AS_COLOR = {int(E.GL_TEXTURE_BORDER_COLOR), int(E.GL_TEXTURE_ENV_COLOR)}
+
+
+def _int(v) -> int:
+    """PyOpenGL's asIntConverter for dimensions: floats are rounded."""
+    return int(round(v)) if isinstance(v, float) else int(v)
+
+
+def _unpacked(ctx, width, height, fmt, gltype, pixels):
+    """The client image unpacked now (as GL reads it when the command is issued, also when it
+    is compiled into a display list), or None when there is none or the format / type are not
+    ones glemu can read (the command then reports the error)."""
+    if pixels is None:
+        return None
+    if int(fmt) not in PX.COLOR_FORMATS or int(gltype) not in PX.TYPES:
+        return None
+    if width <= 0 or height <= 0:
+        return None
+    return PX.unpack(ctx, width, height, fmt, gltype, pixels)
+
+
+# -- objects ---------------------------------------------------------------------------------------
+def glGenTextures(n):
+    """PyOpenGL returns one name as a numpy.uint32 scalar, several as a uint32 array."""
+    names = _ctx().call("glGenTextures", TX.gen_textures, n, compiled=False)
+    if names is None:
+        return None
+    arr = np.array(names, dtype=np.uint32)
+    return arr[0] if int(n) == 1 else arr
+
+
+def glDeleteTextures(*args):
+    """glDeleteTextures(names) as PyOpenGL takes it, or the C form glDeleteTextures(n, names)."""
+    names = args[-1]
+    if np.ndim(names) == 0:
+        names = [names]
+    names = [int(v) for v in np.asarray(names).reshape(-1)]
+    if len(args) == 2:
+        names = names[:int(args[0])]
+    return _ctx().call("glDeleteTextures", TX.delete_textures, names, compiled=False)
+
+
+def glIsTexture(texture):
+    r = _ctx().call("glIsTexture", TX.is_texture, texture, compiled=False)
+    return None if r is None else int(bool(r))
+
+
+def glBindTexture(target, texture):
+    return _ctx().call("glBindTexture", TX.bind_texture, int(target), int(texture))
+
+
+def glActiveTexture(texture):
+    """Only texture unit 0 is emulated (GL_MAX_TEXTURE_UNITS is 1)."""
+    ctx = _ctx()
+    unit = int(texture) - int(E.GL_TEXTURE0)
+    return ctx.call("glActiveTexture", _active_texture, unit)
+
+
+def _active_texture(ctx, unit: int) -> None:
+    from glemu.commands.errors import invalid_enum
+    from glemu.error import NotEmulatedError
+
+    if 0 < unit < 32:
+        raise NotEmulatedError(f"glActiveTexture(GL_TEXTURE{unit})", "one texture unit only")
+    if unit != 0:
+        raise invalid_enum("texture unit")
+
+
+# -- images ------------------------------------------------------------------------------------------
+def glTexImage2D(target, level, internalformat, width, height, border, format, type,
+                 pixels=None):
+    ctx = _ctx()
+    w, h = _int(width), _int(height)
+    image = _unpacked(ctx, w, h, format, type, pixels)
+    return ctx.call("glTexImage2D", TX.tex_image_2d, int(target), _int(level),
+                    int(internalformat), w, h, _int(border), int(format), int(type), image)
+
+
+def glTexSubImage2D(target, level, xoffset, yoffset, width, height, format, type, pixels):
+    ctx = _ctx()
+    w, h = _int(width), _int(height)
+    image = _unpacked(ctx, w, h, format, type, pixels)
+    return ctx.call("glTexSubImage2D", TX.tex_sub_image_2d, int(target), _int(level),
+                    _int(xoffset), _int(yoffset), w, h, int(format), int(type), image)
+
+
+def _typed(gltype, dtype):
+    """PyOpenGL's glTexImage2D{ub,f,...}: the pixels' type is implied and width / height come
+    from the array (its first two dimensions, width first)."""
+
+    def tex_image(target, level, internalformat, border, format, pixels):
+        arr = np.asarray(pixels, dtype=dtype)
+        w, h = arr.shape[0], arr.shape[1]
+        return glTexImage2D(target, level, internalformat, w, h, border, format, gltype, arr)
+
+    def tex_sub_image(target, level, xoffset, yoffset, format, pixels):
+        arr = np.asarray(pixels, dtype=dtype)
+        w, h = arr.shape[0], arr.shape[1]
+        return glTexSubImage2D(target, level, xoffset, yoffset, w, h, format, gltype, arr)
+
+    return tex_image, tex_sub_image
+
+
+glTexImage2Dub, glTexSubImage2Dub = _typed(E.GL_UNSIGNED_BYTE, np.uint8)
+glTexImage2Db, glTexSubImage2Db = _typed(E.GL_BYTE, np.int8)
+glTexImage2Dus, glTexSubImage2Dus = _typed(E.GL_UNSIGNED_SHORT, np.uint16)
+glTexImage2Ds, glTexSubImage2Ds = _typed(E.GL_SHORT, np.int16)
+glTexImage2Dui, glTexSubImage2Dui = _typed(E.GL_UNSIGNED_INT, np.uint32)
+glTexImage2Di, glTexSubImage2Di = _typed(E.GL_INT, np.int32)
+glTexImage2Df, glTexSubImage2Df = _typed(E.GL_FLOAT, np.float32)
+
+
+def glCopyTexImage2D(target, level, internalformat, x, y, width, height, border):
+    return _ctx().call("glCopyTexImage2D", TX.copy_tex_image_2d, int(target), _int(level),
+                       int(internalformat), _int(x), _int(y), _int(width), _int(height),
+                       _int(border))
+
+
+def glCopyTexSubImage2D(target, level, xoffset, yoffset, x, y, width, height):
+    return _ctx().call("glCopyTexSubImage2D", TX.copy_tex_sub_image_2d, int(target),
+                       _int(level), _int(xoffset), _int(yoffset), _int(x), _int(y),
+                       _int(width), _int(height))
+
+
+# -- parameters --------------------------------------------------------------------------------------
+def _vals(params):
+    a = np.asarray(params).reshape(-1)
+    return tuple(a.tolist())
+
+
+def glTexParameteri(target, pname, param):
+    return _ctx().call("glTexParameteri", TX.tex_parameter, int(target), int(pname),
+                       (int(param),), False, True)
+
+
+def glTexParameterf(target, pname, param):
+    return _ctx().call("glTexParameterf", TX.tex_parameter, int(target), int(pname),
+                       (float(param),), False, False)
+
+
+def glTexParameteriv(target, pname, params):
+    return _ctx().call("glTexParameteriv", TX.tex_parameter, int(target), int(pname),
+                       _vals(params), True, True)
+
+
+def glTexParameterfv(target, pname, params):
+    return _ctx().call("glTexParameterfv", TX.tex_parameter, int(target), int(pname),
+                       _vals(params), True, False)
+
+
+def _shape(values, dtype):
+    arr = np.array(values, dtype=dtype)
+    return arr[0] if arr.size == 1 else arr
+
+
+def _colour_ints(values):
+    return [int(round(float(v) * 2147483647.0)) for v in values]
+
+
+def glGetTexParameteriv(target, pname):
+    v = _ctx().call("glGetTexParameteriv", TX.get_tex_parameter, target, pname, compiled=False)
+    if v is None:
+        return None
+    if int(pname) in _INT_PNAMES_AS_COLOR:
+        return _shape(_colour_ints(v), np.int32)
+    return _shape([int(round(float(x))) for x in v], np.int32)
+
+
+def glGetTexParameterfv(target, pname):
+    v = _ctx().call("glGetTexParameterfv", TX.get_tex_parameter, target, pname, compiled=False)
+    return None if v is None else _shape([float(x) for x in v], np.float32)
+
+
+def glGetTexLevelParameteriv(target, level, pname):
+    v = _ctx().call("glGetTexLevelParameteriv", TX.get_tex_level_parameter, target, level,
+                    pname, compiled=False)
+    return None if v is None else _shape([int(x) for x in v], np.int32)
+
+
+def glGetTexLevelParameterfv(target, level, pname):
+    v = _ctx().call("glGetTexLevelParameterfv", TX.get_tex_level_parameter, target, level,
+                    pname, compiled=False)
+    return None if v is None else _shape([float(x) for x in v], np.float32)
+
+
+# -- environment ------------------------------------------------------------------------------------
+def glTexEnvi(target, pname, param):
+    return _ctx().call("glTexEnvi", TX.tex_env, int(target), int(pname), (int(param),), False,
+                       True)
+
+
+def glTexEnvf(target, pname, param):
+    return _ctx().call("glTexEnvf", TX.tex_env, int(target), int(pname), (float(param),),
+                       False, False)
+
+
+def glTexEnviv(target, pname, params):
+    return _ctx().call("glTexEnviv", TX.tex_env, int(target), int(pname), _vals(params), True,
+                       True)
+
+
+def glTexEnvfv(target, pname, params):
+    return _ctx().call("glTexEnvfv", TX.tex_env, int(target), int(pname), _vals(params), True,
+                       False)
+
+
+def glGetTexEnviv(target, pname):
+    v = _ctx().call("glGetTexEnviv", TX.get_tex_env, target, pname, compiled=False)
+    if v is None:
+        return None
+    if int(pname) in _INT_PNAMES_AS_COLOR:
+        return _shape(_colour_ints(v), np.int32)
+    return _shape([int(x) for x in v], np.int32)
+
+
+def glGetTexEnvfv(target, pname):
+    v = _ctx().call("glGetTexEnvfv", TX.get_tex_env, target, pname, compiled=False)
+    return None if v is None else _shape([float(x) for x in v], np.float32)

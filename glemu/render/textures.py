@@ -1,67 +1,178 @@
-"""Texture objects -> moderngl textures, uploaded when their images or parameters changed."""
+"""Texture objects -> GPU textures (GL 2.1 specification, sections 3.8.8 - 3.8.10).
+
+A texture object's texels are uploaded only when its images changed (``image_serial``), its
+sampling parameters sent only when they changed (``param_serial``).  The GPU texture holds the
+levels from GL_TEXTURE_BASE_LEVEL on (its level 0 is the base level), RGBA8, laid out as
+shaders/ff.frag reads the base formats.
+
+GL_CLAMP (gone from core profiles) is emulated as llvmpipe implements it: the coordinate is
+clamped to [0, 1], then a linear filter reads the border colour for texels outside the image
+(GL_CLAMP_TO_BORDER after the clamp in the shader), while a nearest filter stays inside it
+(GL_CLAMP_TO_EDGE).  See ``clamp_code``.
+"""
 from __future__ import annotations
+
+import ctypes
 
 import moderngl
 import numpy as np
 
 from glemu.state.texture import TextureObject
 
+GL_TEXTURE_2D = 0x0DE1
 GL_NEAREST, GL_LINEAR = 0x2600, 0x2601
 GL_CLAMP, GL_CLAMP_TO_EDGE, GL_REPEAT, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT = (
     0x2900, 0x812F, 0x2901, 0x812D, 0x8370)
-_MIPMAP_MIN = {0x2700, 0x2701, 0x2702, 0x2703}
-GL_TEXTURE_2D = 0x0DE1
+MIPMAP_FILTERS = {0x2700, 0x2701, 0x2702, 0x2703}
+_LINEAR_WITHIN_LEVEL = {GL_LINEAR, 0x2701, 0x2703}
+GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER = 0x2801, 0x2800
 GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_BORDER_COLOR = 0x2802, 0x2803, 0x1004
+GL_TEXTURE_MIN_LOD, GL_TEXTURE_MAX_LOD = 0x813A, 0x813B
+GL_TEXTURE_BASE_LEVEL, GL_TEXTURE_MAX_LEVEL = 0x813C, 0x813D
+
+
+def mip_range(tex: TextureObject) -> tuple[int, int]:
+    """The levels a mipmapping filter uses: base .. q (section 3.8.8)."""
+    base = tex.base_level
+    img = tex.levels[base]
+    size = max(img.width, img.height, 1)
+    q = base + size.bit_length() - 1
+    return base, min(q, tex.max_level)
 
 
 def is_complete(tex: TextureObject) -> bool:
-    """Section 3.8.10: level 0 exists and, for a mipmapping filter, the whole chain does."""
-    if 0 not in tex.levels:
+    """Section 3.8.10: the base level exists (non-empty) and, for a mipmapping filter, every
+    level to q exists with the halved size and the same internal format."""
+    img = tex.levels.get(tex.base_level)
+    if img is None or img.width == 0 or img.height == 0:
         return False
-    if tex.min_filter not in _MIPMAP_MIN:
+    if tex.base_level > tex.max_level:
+        return False
+    if tex.min_filter not in MIPMAP_FILTERS:
         return True
-    w, h = tex.levels[0][0], tex.levels[0][1]
-    level = 0
-    while True:
-        if level not in tex.levels:
+    base, q = mip_range(tex)
+    w, h = img.width, img.height
+    for level in range(base + 1, q + 1):
+        w, h = max(1, w // 2), max(1, h // 2)
+        lv = tex.levels.get(level)
+        if lv is None or (lv.width, lv.height) != (w, h) or \
+                lv.internal_format != img.internal_format:
             return False
-        lw, lh = tex.levels[level][0], tex.levels[level][1]
-        if (lw, lh) != (w, h):
-            return False
-        if w == 1 and h == 1:
-            return True
-        w, h, level = max(1, w // 2), max(1, h // 2), level + 1
+    return True
+
+
+def clamp_code(tex: TextureObject) -> int:
+    """The shader's GL_CLAMP work (TEX_CLAMP in ff.frag): bit 0 s, bit 1 t are GL_CLAMP with a
+    linear magnification filter (coordinates clamped in the shader, border sampling); bit 2:
+    the texture is mipmapped, so the level of detail must come from the unclamped coordinates
+    (textureGrad)."""
+    if tex.mag_filter != GL_LINEAR:
+        return 0
+    code = (1 if tex.wrap_s == GL_CLAMP else 0) | (2 if tex.wrap_t == GL_CLAMP else 0)
+    if code and tex.min_filter in MIPMAP_FILTERS:
+        code |= 4
+    return code
+
+
+def _gpu_wrap(tex: TextureObject, wrap: int) -> int:
+    if wrap == GL_CLAMP:
+        return GL_CLAMP_TO_BORDER if tex.mag_filter == GL_LINEAR else GL_CLAMP_TO_EDGE
+    return wrap
+
+
+class _TexParams:
+    """glTexParameter{i,fv} through ctypes (moderngl has no base / max level or LOD setters)."""
+
+    def __init__(self, mgl: moderngl.Context, get_proc_address) -> None:
+        self.get = get_proc_address
+        self._fns: dict = {}
+
+    def _fn(self, name: str, *argtypes):
+        fn = self._fns.get(name)
+        if fn is None:
+            addr = self.get(name)
+            if not addr:
+                raise RuntimeError(f"the GL driver has no {name}")
+            fn = ctypes.CFUNCTYPE(None, *argtypes)(addr)
+            self._fns[name] = fn
+        return fn
+
+    def i(self, pname: int, value: int) -> None:
+        self._fn("glTexParameteri", ctypes.c_uint, ctypes.c_uint, ctypes.c_int)(
+            GL_TEXTURE_2D, pname, int(value))
+
+    def f(self, pname: int, value: float) -> None:
+        self._fn("glTexParameterf", ctypes.c_uint, ctypes.c_uint, ctypes.c_float)(
+            GL_TEXTURE_2D, pname, float(value))
+
+    def fv(self, pname: int, values) -> None:
+        arr = (ctypes.c_float * 4)(*values)
+        self._fn("glTexParameterfv", ctypes.c_uint, ctypes.c_uint, ctypes.c_void_p)(
+            GL_TEXTURE_2D, pname, ctypes.addressof(arr))
 
 
 class TextureManager:
-    def __init__(self, mgl: moderngl.Context) -> None:
-        self.mgl = mgl
-        self.uploads = 0
+    """Keeps each texture object's GPU copy current.  ``uploads`` counts texel uploads (one per
+    level written) and ``param_updates`` parameter sends, for tests and profiling."""
 
-    def sync(self, tex: TextureObject) -> moderngl.Texture:
-        if tex.gpu is not None and tex.gpu_serial == tex.serial:
-            return tex.gpu
-        w, h, _internal, _base, data = tex.levels[0]
-        mip = tex.min_filter in _MIPMAP_MIN
-        if tex.gpu is not None and (tex.gpu.size != (w, h)):
-            tex.gpu.release()
-            tex.gpu = None
-        if tex.gpu is None:
-            levels = max(tex.levels) if mip else 0
-            tex.gpu = self.mgl.texture((w, h), 4, dtype="f1", levels=levels + 1 if mip else 1)
+    def __init__(self, mgl: moderngl.Context, get_proc_address=None) -> None:
+        self.mgl = mgl
+        self.params = _TexParams(mgl, get_proc_address) if get_proc_address else None
+        self.uploads = 0
+        self.param_updates = 0
+
+    def sync(self, tex: TextureObject, unit: int = 0) -> moderngl.Texture:
+        """Bind ``tex`` (complete) to texture unit ``unit``, uploading what changed."""
+        mip = tex.min_filter in MIPMAP_FILTERS
+        base = tex.base_level
+        top = mip_range(tex)[1] if mip else base
+        img = tex.levels[base]
+        layout = (img.width, img.height, top - base + 1)
         gpu = tex.gpu
-        for level, (lw, lh, _i, _b, ldata) in sorted(tex.levels.items()):
-            if level > 0 and not mip:
-                continue
-            arr = np.ascontiguousarray(ldata, dtype=np.uint8)
-            gpu.write(arr.tobytes(), level=level)
-        min_f = {0x2600: moderngl.NEAREST, 0x2601: moderngl.LINEAR,
-                 0x2700: moderngl.NEAREST_MIPMAP_NEAREST, 0x2701: moderngl.LINEAR_MIPMAP_NEAREST,
-                 0x2702: moderngl.NEAREST_MIPMAP_LINEAR, 0x2703: moderngl.LINEAR_MIPMAP_LINEAR}
-        gpu.filter = (min_f[tex.min_filter], min_f[tex.mag_filter])
-        gpu.repeat_x = tex.wrap_s in (GL_REPEAT, GL_MIRRORED_REPEAT)
-        gpu.repeat_y = tex.wrap_t in (GL_REPEAT, GL_MIRRORED_REPEAT)
-        gpu.border_color = tex.border_color
-        tex.gpu_serial = tex.serial
-        self.uploads += 1
+        if gpu is not None and getattr(gpu, "_glemu_layout", None) != layout:
+            gpu.release()
+            gpu = tex.gpu = None
+        if gpu is None:
+            gpu = self.mgl.texture((img.width, img.height), 4, dtype="f1")
+            if layout[2] > 1:
+                gpu.build_mipmaps(0, layout[2] - 1)  # allocates the levels
+            gpu._glemu_layout = layout
+            tex.gpu = gpu
+            tex.gpu_image_serial = tex.gpu_param_serial = -1
+        gpu.use(unit)
+        if tex.gpu_image_serial != tex.image_serial:
+            self._upload(tex, gpu, base, top)
+            tex.gpu_image_serial = tex.image_serial
+            tex.gpu_param_serial = -1
+        if tex.gpu_param_serial != tex.param_serial:
+            self._send_params(tex, top - base)
+            tex.gpu_param_serial = tex.param_serial
         return gpu
+
+    def _upload(self, tex: TextureObject, gpu: moderngl.Texture, base: int, top: int) -> None:
+        generated = False
+        for level in range(base, top + 1):
+            img = tex.levels[level]
+            if img.texels is None:
+                generated = True
+                continue
+            gpu.write(np.ascontiguousarray(img.texels).tobytes(), level=level - base)
+            self.uploads += 1
+        if generated:
+            # GL_GENERATE_MIPMAP: the driver's own mipmap generation, as Mesa's is.
+            gpu.build_mipmaps(0, top - base)
+
+    def _send_params(self, tex: TextureObject, max_level: int) -> None:
+        p = self.params
+        if p is None:
+            return
+        p.i(GL_TEXTURE_BASE_LEVEL, 0)
+        p.i(GL_TEXTURE_MAX_LEVEL, max_level)
+        p.i(GL_TEXTURE_MIN_FILTER, tex.min_filter)
+        p.i(GL_TEXTURE_MAG_FILTER, tex.mag_filter)
+        p.i(GL_TEXTURE_WRAP_S, _gpu_wrap(tex, tex.wrap_s))
+        p.i(GL_TEXTURE_WRAP_T, _gpu_wrap(tex, tex.wrap_t))
+        p.fv(GL_TEXTURE_BORDER_COLOR, tex.border_color)
+        p.f(GL_TEXTURE_MIN_LOD, tex.min_lod)
+        p.f(GL_TEXTURE_MAX_LOD, tex.max_lod)
+        self.param_updates += 1

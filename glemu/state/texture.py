@@ -4,27 +4,69 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+import numpy as np
+
 GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT, GL_MODULATE = 0x2702, 0x2601, 0x2901, 0x2100
+GL_LUMINANCE = 0x1909
+
+
+@dataclass
+class TextureImage:
+    """One mipmap level (Table 6.18): its size, internal format and texels.
+
+    ``texels`` is (height, width, 4) uint8, bottom row first, already converted to the base
+    internal format: luminance and intensity in the red channel, alpha in alpha, and the
+    channels a base format lacks set as a texture lookup with that format fills them
+    (``base`` is the TEX_FORMAT code of shaders/ff.frag: 1 ALPHA ... 6 RGBA).
+    """
+
+    width: int
+    height: int
+    internal_format: int
+    base: int
+    texels: np.ndarray
+    border: int = 0
 
 
 @dataclass
 class TextureObject:
-    """A texture object's images and parameters (Table 6.17).  ``gpu`` is the renderer's copy."""
+    """A texture object's images and parameters (Table 6.17).  ``gpu`` is the renderer's copy.
+
+    ``target`` is 0 for a name glGenTextures returned that was never bound (no object yet).
+    ``image_serial`` changes with the images, ``param_serial`` with the parameters: the
+    renderer re-uploads texels only when the first changed.
+    """
 
     name: int
     target: int = 0
-    #: level -> (width, height, internal format, base format code, RGBA float32 or uint8 array)
-    levels: dict[int, Any] = field(default_factory=dict)
+    levels: dict[int, TextureImage] = field(default_factory=dict)
     min_filter: int = GL_NEAREST_MIPMAP_LINEAR
     mag_filter: int = GL_LINEAR
     wrap_s: int = GL_REPEAT
     wrap_t: int = GL_REPEAT
+    wrap_r: int = GL_REPEAT
     border_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+    min_lod: float = -1000.0
+    max_lod: float = 1000.0
+    base_level: int = 0
+    max_level: int = 1000
     generate_mipmap: bool = False
     priority: float = 1.0
-    serial: int = 0
+    depth_mode: int = GL_LUMINANCE
+    image_serial: int = 0
+    param_serial: int = 0
     gpu: Any = None
-    gpu_serial: int = -1
+    gpu_image_serial: int = -1
+    gpu_param_serial: int = -1
+
+    def params(self) -> dict[str, Any]:
+        """The parameters glPushAttrib(GL_TEXTURE_BIT) saves for a bound object."""
+        return {n: getattr(self, n) for n in _PARAM_FIELDS}
+
+
+_PARAM_FIELDS = ("min_filter", "mag_filter", "wrap_s", "wrap_t", "wrap_r", "border_color",
+                 "min_lod", "max_lod", "base_level", "max_level", "generate_mipmap", "priority",
+                 "depth_mode")
 
 
 @dataclass
@@ -42,7 +84,12 @@ class TextureUnit:
 
 @dataclass
 class TextureState:
-    """GL_TEXTURE_BIT, for the texture units glemu emulates."""
+    """GL_TEXTURE_BIT, for the texture units glemu emulates.
+
+    ``saved_params``: only on a copy pushed by glPushAttrib - the parameters of the objects
+    that were bound (section 6.1.14 lists them under GL_TEXTURE_BIT), restored by glPopAttrib.
+    """
 
     units: list[TextureUnit] = field(default_factory=lambda: [TextureUnit()])
     active: int = 0
+    saved_params: dict[int, dict[str, Any]] | None = None

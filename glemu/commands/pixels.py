@@ -1,0 +1,319 @@
+"""Pixel storage, the raster position and pixel rectangles (GL 2.1 specification, sections
+2.13, 3.6 and 3.7): glPixelStore, glRasterPos, glWindowPos, glPixelZoom, glBitmap, glDrawPixels.
+
+Client memory is unpacked here (section 3.6.1, honouring the unpack modes) into numpy arrays
+before a command is run or compiled into a display list, as GL unpacks it when the command is
+issued.  The raster position is computed on the CPU in single precision, operation for operation
+as Mesa computes it (its fixed-function glRasterPos is C code, not a shader), so that bitmaps
+land on the same pixels; a lit raster colour comes from glemu's own vertex shader.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from glemu import _enums as E
+from glemu.commands.errors import invalid_enum, invalid_operation, invalid_value
+from glemu.error import NotEmulatedError
+from glemu.state.pixels import PixelStoreState
+
+F32 = np.float32
+
+# -- pixel storage (section 3.6.1, Table 3.1) ---------------------------------------------------
+_STORE_FIELDS = {int(getattr(E, "GL_" + n.upper())): n for n in (
+    "unpack_swap_bytes", "unpack_lsb_first", "unpack_row_length", "unpack_skip_rows",
+    "unpack_skip_pixels", "unpack_alignment", "unpack_image_height", "unpack_skip_images",
+    "pack_swap_bytes", "pack_lsb_first", "pack_row_length", "pack_skip_rows",
+    "pack_skip_pixels", "pack_alignment", "pack_image_height", "pack_skip_images")}
+#: Pack modes glemu's glReadPixels honours (it always returns tightly packed rows otherwise).
+_PACK_DEFAULTS = {"pack_swap_bytes": False, "pack_lsb_first": False, "pack_row_length": 0,
+                  "pack_skip_rows": 0, "pack_skip_pixels": 0, "pack_image_height": 0,
+                  "pack_skip_images": 0}
+
+
+def store(ctx) -> PixelStoreState:
+    ps = getattr(ctx, "pixel_store", None)
+    if not isinstance(ps, PixelStoreState):
+        ps = ctx.pixel_store = PixelStoreState()
+    return ps
+
+
+def pixel_store(ctx, pname, value, is_float: bool = False) -> None:
+    """glPixelStore{i,f}.  Boolean modes take value != 0; glPixelStoref rounds the others."""
+    p = int(pname)
+    name = _STORE_FIELDS.get(p)
+    if name is None:
+        raise invalid_enum(f"glPixelStore parameter 0x{p:X}")
+    if name.endswith(("swap_bytes", "lsb_first")):
+        v = bool(float(value) != 0.0)
+    else:
+        v = int(round(float(value))) if is_float else int(value)
+        if name.endswith("alignment"):
+            if v not in (1, 2, 4, 8):
+                raise invalid_value(f"alignment {v}")
+        elif v < 0:
+            raise invalid_value(f"negative {name}")
+    if name in _PACK_DEFAULTS and v != _PACK_DEFAULTS[name]:
+        raise NotEmulatedError(f"glPixelStore(GL_{name.upper()}, {value})",
+                               "glemu's glReadPixels packs rows tightly")
+    setattr(store(ctx), name, v)
+
+
+def store_value(ctx, pname: int):
+    """glGet of a pixel storage mode, or None when ``pname`` is not one."""
+    name = _STORE_FIELDS.get(int(pname))
+    return None if name is None else getattr(store(ctx), name)
+
+
+# -- unpacking (section 3.6.4, "Unpacking") -------------------------------------------------------
+TYPES = {int(E.GL_UNSIGNED_BYTE): np.uint8, int(E.GL_BYTE): np.int8,
+         int(E.GL_UNSIGNED_SHORT): np.uint16, int(E.GL_SHORT): np.int16,
+         int(E.GL_UNSIGNED_INT): np.uint32, int(E.GL_INT): np.int32, int(E.GL_FLOAT): np.float32}
+PACKED_TYPES = {int(getattr(E, n)) for n in (
+    "GL_UNSIGNED_BYTE_3_3_2", "GL_UNSIGNED_BYTE_2_3_3_REV", "GL_UNSIGNED_SHORT_5_6_5",
+    "GL_UNSIGNED_SHORT_5_6_5_REV", "GL_UNSIGNED_SHORT_4_4_4_4", "GL_UNSIGNED_SHORT_4_4_4_4_REV",
+    "GL_UNSIGNED_SHORT_5_5_5_1", "GL_UNSIGNED_SHORT_1_5_5_5_REV", "GL_UNSIGNED_INT_8_8_8_8",
+    "GL_UNSIGNED_INT_8_8_8_8_REV", "GL_UNSIGNED_INT_10_10_10_2", "GL_UNSIGNED_INT_2_10_10_10_REV")}
+#: Colour formats (Table 3.6) -> number of components.
+COLOR_FORMATS = {int(E.GL_RED): 1, int(E.GL_GREEN): 1, int(E.GL_BLUE): 1, int(E.GL_ALPHA): 1,
+                 int(E.GL_RGB): 3, int(E.GL_BGR): 3, int(E.GL_RGBA): 4, int(E.GL_BGRA): 4,
+                 int(E.GL_LUMINANCE): 1, int(E.GL_LUMINANCE_ALPHA): 2}
+#: Legal formats that are not colour formats (glemu does not emulate their pixel paths).
+OTHER_FORMATS = {int(E.GL_COLOR_INDEX): "GL_COLOR_INDEX", int(E.GL_STENCIL_INDEX):
+                 "GL_STENCIL_INDEX", int(E.GL_DEPTH_COMPONENT): "GL_DEPTH_COMPONENT"}
+GL_BITMAP = int(E.GL_BITMAP)
+
+
+def check_format_type(fmt: int, gltype: int, what: str) -> None:
+    """Section 3.6.4 and Mesa's checks: unknown enums are INVALID_ENUM; a format the packed
+    type does not fit, or GL_BITMAP with a colour format, INVALID_OPERATION."""
+    f, t = int(fmt), int(gltype)
+    if f not in COLOR_FORMATS and f not in OTHER_FORMATS:
+        raise invalid_enum(f"{what} format 0x{f:X}")
+    if t not in TYPES and t not in PACKED_TYPES and t != GL_BITMAP:
+        raise invalid_enum(f"{what} type 0x{t:X}")
+    if t == GL_BITMAP:
+        if f not in (int(E.GL_COLOR_INDEX), int(E.GL_STENCIL_INDEX)):
+            raise invalid_enum(f"{what}: GL_BITMAP with a colour format")
+        raise NotEmulatedError(f"{what}(GL_BITMAP)")
+    if t in PACKED_TYPES:
+        raise NotEmulatedError(f"{what} with packed pixel type 0x{t:X}")
+    if f in OTHER_FORMATS:
+        raise NotEmulatedError(f"{what}({OTHER_FORMATS[f]})")
+
+
+def _raw_bytes(data, dtype) -> np.ndarray:
+    """The client memory PyOpenGL would pass: bytes as they are; arrays and sequences converted
+    to the GL type's element type (PyOpenGL's asArray), then taken as memory."""
+    if isinstance(data, (bytes, bytearray, memoryview)):
+        return np.frombuffer(data, dtype=np.uint8)
+    arr = np.asarray(data)
+    if arr.dtype != dtype:
+        arr = arr.astype(dtype)
+    return np.ascontiguousarray(arr).reshape(-1).view(np.uint8)
+
+
+def unpack(ctx, width: int, height: int, fmt: int, gltype: int, data) -> np.ndarray | None:
+    """Client image -> (height, width, components) array of the type's element type, first row
+    first, read as GL reads it under the current unpack modes (alignment, row length, skips,
+    byte swapping).  ``None`` stays None (no data)."""
+    if data is None:
+        return None
+    ps = store(ctx)
+    dtype = np.dtype(TYPES[int(gltype)])
+    comps = COLOR_FORMATS[int(fmt)]
+    size = dtype.itemsize
+    group = comps * size
+    row_pixels = ps.unpack_row_length if ps.unpack_row_length > 0 else width
+    a = ps.unpack_alignment
+    row_bytes = row_pixels * group
+    if size < a:
+        row_bytes = a * math.ceil(row_bytes / a)
+    start = ps.unpack_skip_rows * row_bytes + ps.unpack_skip_pixels * group
+    raw = _raw_bytes(data, dtype)
+    need = start + (height - 1) * row_bytes + width * group if width and height else 0
+    if raw.size < need:
+        raise ValueError(f"the pixel data has {raw.size} bytes; {need} are needed for a "
+                         f"{width}x{height} image with these unpack modes")
+    out = np.empty((height, width * group), dtype=np.uint8)
+    for j in range(height):
+        o = start + j * row_bytes
+        out[j] = raw[o:o + width * group]
+    img = out.view(dtype).reshape(height, width, comps)
+    if ps.unpack_swap_bytes and size > 1:
+        img = img.byteswap()
+    return img
+
+
+def unpack_bitmap(ctx, width: int, height: int, data) -> np.ndarray | None:
+    """glBitmap's bitmap -> (height, width) bool, first row first (section 3.7: unpacked like
+    a GL_COLOR_INDEX / GL_BITMAP image, honouring GL_UNPACK_LSB_FIRST)."""
+    if width <= 0 or height <= 0:
+        return None
+    if data is None:
+        return np.zeros((height, width), dtype=bool)
+    ps = store(ctx)
+    row_pixels = ps.unpack_row_length if ps.unpack_row_length > 0 else width
+    a = ps.unpack_alignment
+    row_bytes = a * math.ceil(math.ceil(row_pixels / 8) / a)
+    raw = _raw_bytes(data, np.uint8)
+    order = "little" if ps.unpack_lsb_first else "big"
+    bits = np.unpackbits(raw, bitorder=order)
+    first = ps.unpack_skip_rows * row_bytes * 8 + ps.unpack_skip_pixels
+    need = first + (height - 1) * row_bytes * 8 + width
+    if bits.size < need:
+        raise ValueError(f"the bitmap has {raw.size} bytes; a {width}x{height} bitmap needs "
+                         f"{math.ceil(need / 8)}")
+    rows = [bits[first + j * row_bytes * 8:first + j * row_bytes * 8 + width]
+            for j in range(height)]
+    return np.array(rows, dtype=bool).reshape(height, width)
+
+
+def normalized(img: np.ndarray) -> np.ndarray:
+    """Unpacked components -> float64 by Table 2.9 (unsigned: c / (2^b - 1); signed:
+    (2c + 1) / (2^b - 1)); floats as they are."""
+    dt = img.dtype
+    if dt == np.float32:
+        return img.astype(np.float64)
+    info = np.iinfo(dt)
+    if info.min == 0:
+        return img.astype(np.float64) / float(info.max)
+    return (2.0 * img.astype(np.float64) + 1.0) / float(2 ** info.bits - 1)
+
+
+def to_rgba(img: np.ndarray, fmt: int) -> np.ndarray:
+    """Section 3.6.4 "Conversion to RGB" and "Final Expansion to RGBA": (H, W, n) -> (H, W, 4)
+    float64, missing colour components 0, missing alpha 1, luminance in R, G and B."""
+    f = int(fmt)
+    h, w = img.shape[:2]
+    out = np.zeros((h, w, 4), dtype=np.float64)
+    out[..., 3] = 1.0
+    if f == int(E.GL_RED):
+        out[..., 0] = img[..., 0]
+    elif f == int(E.GL_GREEN):
+        out[..., 1] = img[..., 0]
+    elif f == int(E.GL_BLUE):
+        out[..., 2] = img[..., 0]
+    elif f == int(E.GL_ALPHA):
+        out[..., 3] = img[..., 0]
+    elif f == int(E.GL_RGB):
+        out[..., :3] = img
+    elif f == int(E.GL_BGR):
+        out[..., :3] = img[..., ::-1]
+    elif f == int(E.GL_RGBA):
+        out[...] = img
+    elif f == int(E.GL_BGRA):
+        out[..., :3] = img[..., 2::-1]
+        out[..., 3] = img[..., 3]
+    elif f == int(E.GL_LUMINANCE):
+        out[..., :3] = img[..., :1]
+    elif f == int(E.GL_LUMINANCE_ALPHA):
+        out[..., :3] = img[..., :1]
+        out[..., 3] = img[..., 1]
+    return out
+
+
+# -- the raster position (section 2.13) -------------------------------------------------------
+def _transform(m, v) -> tuple:
+    """Q = M P in single precision, summed in Mesa's TRANSFORM_POINT order."""
+    c = [[F32(x) for x in col] for col in m.to_tuple()]  # columns
+    p = [F32(x) for x in v]
+    return tuple(c[0][i] * p[0] + c[1][i] * p[1] + c[2][i] * p[2] + c[3][i] * p[3]
+                 for i in range(4))
+
+
+def raster_pos(ctx, x, y, z, w) -> None:
+    """glRasterPos: the point is transformed and clipped as a vertex; when it survives, the
+    raster position becomes its window coordinates, the raster colour the current (or lit)
+    colour, the raster texture coordinates the transformed current ones (section 2.13)."""
+    st = ctx.state
+    cur = st.current
+    t = st.transform
+    obj = (F32(x), F32(y), F32(z), F32(w))
+    eye = _transform(t.modelview.top, obj)
+    clip = _transform(t.projection.top, eye)
+    cx, cy, cz, cw = clip
+    valid = not (cx > cw or cx < -cw or cy > cw or cy < -cw or cz < -cw or cz > cw)
+    if valid:
+        for on, plane in zip(t.clip_enabled, t.clip_planes):
+            if on and sum(float(a) * float(b) for a, b in zip(plane, eye)) < 0.0:
+                valid = False
+                break
+    if not valid:
+        cur.raster_valid = False
+        return
+    d = F32(1.0) if cw == 0.0 else F32(1.0) / cw
+    vx, vy, vw, vh = t.viewport
+    n, f = t.depth_range
+    hw, hh = F32(0.5) * F32(vw), F32(0.5) * F32(vh)
+    win = (cx * d * hw + (hw + F32(vx)), cy * d * hh + (hh + F32(vy)),
+           cz * d * F32(0.5 * (f - n)) + F32(0.5 * (n + f)))
+    cur.raster_position = (float(win[0]), float(win[1]), float(win[2]), float(cw))
+    e0, e1, e2 = eye[0], eye[1], eye[2]
+    cur.raster_distance = float(np.sqrt(e0 * e0 + e1 * e1 + e2 * e2))
+    if st.lighting.enabled:
+        cur.raster_color = ctx.renderer.pixels.lit_color(obj, cur.normal, cur.color)
+    else:
+        cur.raster_color = tuple(float(c) for c in cur.color)
+    cur.raster_texcoord = tuple(float(c) for c in _transform(t.texture.top, cur.texcoord))
+    cur.raster_valid = True
+
+
+def window_pos(ctx, x, y, z) -> None:
+    """glWindowPos (section 2.13): the raster position in window coordinates; z is mapped by
+    the depth range; colour and texture coordinates are the current ones, untransformed, and
+    the raster distance is 0 (GL_FRAGMENT_DEPTH fog coordinates)."""
+    st = ctx.state
+    cur = st.current
+    n, f = st.transform.depth_range
+    zc = min(max(float(z), 0.0), 1.0)
+    cur.raster_position = (float(F32(x)), float(F32(y)), float(F32(n + zc * (f - n))), 1.0)
+    cur.raster_distance = 0.0
+    cur.raster_color = tuple(float(c) for c in cur.color)
+    cur.raster_texcoord = tuple(float(c) for c in cur.texcoord)
+    cur.raster_valid = True
+
+
+# -- pixel rectangles --------------------------------------------------------------------------
+def pixel_zoom(ctx, zx, zy) -> None:
+    ctx.state.pixel.zoom_x = float(F32(zx))
+    ctx.state.pixel.zoom_y = float(F32(zy))
+
+
+def bitmap(ctx, width, height, xorig, yorig, xmove, ymove, bits) -> None:
+    """glBitmap (section 3.7): where a bit is set, a fragment with the raster colour, depth and
+    texture coordinates; the bitmap's lower left corner at floor(raster - origin) (Mesa adds
+    1e-4 before the floor, as SGI's implementation did); then the raster position moves."""
+    if int(width) < 0 or int(height) < 0:
+        raise invalid_value("glBitmap width or height < 0")
+    cur = ctx.state.current
+    if not cur.raster_valid:
+        return
+    rx, ry, rz, rw = cur.raster_position
+    if bits is not None and int(width) > 0 and int(height) > 0:
+        eps = F32(0.0001)
+        x0 = math.floor(F32(rx) + eps - F32(xorig))
+        y0 = math.floor(F32(ry) + eps - F32(yorig))
+        ctx.renderer.pixels.draw_bitmap(x0, y0, bits)
+    cur.raster_position = (float(F32(rx) + F32(xmove)), float(F32(ry) + F32(ymove)), rz, rw)
+
+
+def _iround(v: float) -> int:
+    return int(math.floor(abs(v) + 0.5)) * (1 if v >= 0 else -1)
+
+
+def draw_pixels(ctx, width, height, fmt, gltype, rgba) -> None:
+    """glDrawPixels (section 3.6.4) of colour data: the image's lower left corner at the raster
+    position rounded to the nearest integer (as Mesa does), each pixel a zoom_x x zoom_y
+    rectangle, the fragments coloured by the image and then treated as any fragment."""
+    if int(width) < 0 or int(height) < 0:
+        raise invalid_value("glDrawPixels width or height < 0")
+    check_format_type(fmt, gltype, "glDrawPixels")
+    cur = ctx.state.current
+    if not cur.raster_valid or int(width) == 0 or int(height) == 0:
+        return
+    if rgba is None:
+        raise invalid_operation("glDrawPixels without pixel data")
+    rx, ry = cur.raster_position[:2]
+    ctx.renderer.pixels.draw_pixels(_iround(rx), _iround(ry), rgba)

@@ -1,0 +1,550 @@
+"""Texture commands (GL 2.1 specification, section 3.8): objects, images, parameters and the
+texture environment, with the errors Mesa gives.
+
+Images arrive unpacked (see ``glemu.commands.pixels.unpack``); here they are converted to RGBA
+(section 3.6.4), then to the internal format's base format (Table 3.15) and stored as 8-bit
+texels, as Mesa stores the unsized and 8-bit internal formats.  Only the 2D target is emulated;
+1D, 3D and cube-map images raise NotEmulatedError.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from glemu import _enums as E
+from glemu.commands import pixels as PX
+from glemu.commands.errors import check_enum, invalid_enum, invalid_operation, invalid_value
+from glemu.error import NotEmulatedError
+from glemu.state import next_serial
+from glemu.state.texture import TextureImage, TextureObject
+
+GL_TEXTURE_1D, GL_TEXTURE_2D = int(E.GL_TEXTURE_1D), int(E.GL_TEXTURE_2D)
+GL_PROXY_TEXTURE_2D = int(E.GL_PROXY_TEXTURE_2D)
+MAX_TEXTURE_SIZE = 16384
+MAX_LEVELS = int(math.log2(MAX_TEXTURE_SIZE)) + 1
+
+# Base internal format codes (TEX_FORMAT in shaders/ff.frag).
+ALPHA, LUMINANCE, LUMINANCE_ALPHA, INTENSITY, RGB, RGBA = 1, 2, 3, 4, 5, 6
+_BASE_ENUM = {ALPHA: int(E.GL_ALPHA), LUMINANCE: int(E.GL_LUMINANCE),
+              LUMINANCE_ALPHA: int(E.GL_LUMINANCE_ALPHA), INTENSITY: int(E.GL_INTENSITY),
+              RGB: int(E.GL_RGB), RGBA: int(E.GL_RGBA)}
+#: Internal formats glemu stores as Mesa does (8 bits a component) -> base format code.
+INTERNAL_FORMATS = {
+    1: LUMINANCE, 2: LUMINANCE_ALPHA, 3: RGB, 4: RGBA,
+    int(E.GL_ALPHA): ALPHA, int(E.GL_ALPHA8): ALPHA,
+    int(E.GL_LUMINANCE): LUMINANCE, int(E.GL_LUMINANCE8): LUMINANCE,
+    int(E.GL_LUMINANCE_ALPHA): LUMINANCE_ALPHA, int(E.GL_LUMINANCE8_ALPHA8): LUMINANCE_ALPHA,
+    int(E.GL_INTENSITY): INTENSITY, int(E.GL_INTENSITY8): INTENSITY,
+    int(E.GL_RGB): RGB, int(E.GL_RGB8): RGB, int(E.GL_RGBA): RGBA, int(E.GL_RGBA8): RGBA,
+}
+#: Legal GL 2.1 internal formats whose storage glemu does not emulate (other precisions,
+#: compressed, sRGB, depth).
+OTHER_INTERNAL_FORMATS = {int(getattr(E, n)): n for n in (
+    "GL_ALPHA4", "GL_ALPHA12", "GL_ALPHA16", "GL_LUMINANCE4", "GL_LUMINANCE12", "GL_LUMINANCE16",
+    "GL_LUMINANCE4_ALPHA4", "GL_LUMINANCE6_ALPHA2", "GL_LUMINANCE12_ALPHA4",
+    "GL_LUMINANCE12_ALPHA12", "GL_LUMINANCE16_ALPHA16", "GL_INTENSITY4", "GL_INTENSITY12",
+    "GL_INTENSITY16", "GL_R3_G3_B2", "GL_RGB4", "GL_RGB5", "GL_RGB10", "GL_RGB12", "GL_RGB16",
+    "GL_RGBA2", "GL_RGBA4", "GL_RGB5_A1", "GL_RGB10_A2", "GL_RGBA12", "GL_RGBA16",
+    "GL_COMPRESSED_ALPHA", "GL_COMPRESSED_LUMINANCE", "GL_COMPRESSED_LUMINANCE_ALPHA",
+    "GL_COMPRESSED_INTENSITY", "GL_COMPRESSED_RGB", "GL_COMPRESSED_RGBA", "GL_SRGB",
+    "GL_SRGB8", "GL_SRGB_ALPHA", "GL_SRGB8_ALPHA8", "GL_SLUMINANCE", "GL_SLUMINANCE8",
+    "GL_SLUMINANCE_ALPHA", "GL_SLUMINANCE8_ALPHA8", "GL_COMPRESSED_SRGB",
+    "GL_COMPRESSED_SRGB_ALPHA", "GL_COMPRESSED_SLUMINANCE", "GL_COMPRESSED_SLUMINANCE_ALPHA",
+    "GL_DEPTH_COMPONENT", "GL_DEPTH_COMPONENT16", "GL_DEPTH_COMPONENT24",
+    "GL_DEPTH_COMPONENT32") if hasattr(E, n)}
+_DEPTH_INTERNAL = {int(getattr(E, n)) for n in ("GL_DEPTH_COMPONENT", "GL_DEPTH_COMPONENT16",
+                                                "GL_DEPTH_COMPONENT24", "GL_DEPTH_COMPONENT32")}
+
+_NEAREST, _LINEAR = int(E.GL_NEAREST), int(E.GL_LINEAR)
+MIPMAP_FILTERS = {int(E.GL_NEAREST_MIPMAP_NEAREST), int(E.GL_LINEAR_MIPMAP_NEAREST),
+                  int(E.GL_NEAREST_MIPMAP_LINEAR), int(E.GL_LINEAR_MIPMAP_LINEAR)}
+_MIN_FILTERS = {_NEAREST, _LINEAR} | MIPMAP_FILTERS
+_MAG_FILTERS = {_NEAREST, _LINEAR}
+_WRAPS = {int(E.GL_CLAMP), int(E.GL_REPEAT), int(E.GL_CLAMP_TO_EDGE),
+          int(E.GL_CLAMP_TO_BORDER), int(E.GL_MIRRORED_REPEAT)}
+_ENV_MODES = {int(E.GL_MODULATE), int(E.GL_DECAL), int(E.GL_BLEND), int(E.GL_REPLACE),
+              int(E.GL_ADD)}
+_TARGETS = {GL_TEXTURE_1D, GL_TEXTURE_2D}
+_OTHER_TARGETS = {int(E.GL_TEXTURE_3D): "GL_TEXTURE_3D",
+                  int(E.GL_TEXTURE_CUBE_MAP): "GL_TEXTURE_CUBE_MAP"}
+
+
+# -- objects (section 3.8.12) --------------------------------------------------------------------
+def _object(ctx, name: int) -> TextureObject | None:
+    return ctx.textures.get(int(name))
+
+
+def default_object(ctx) -> TextureObject:
+    """Texture object 0 of GL_TEXTURE_2D: it exists from the start and may hold images."""
+    tex = ctx.textures.get(0)
+    if tex is None:
+        tex = ctx.textures[0] = TextureObject(0, GL_TEXTURE_2D)
+    return tex
+
+
+def gen_textures(ctx, n: int) -> list[int]:
+    """Names never used before (Mesa does not reuse deleted names either)."""
+    n = int(n)
+    if n < 0:
+        raise invalid_value("glGenTextures n < 0")
+    names = []
+    for _ in range(n):
+        while ctx.next_texture in ctx.textures:
+            ctx.next_texture += 1
+        name = ctx.next_texture
+        ctx.textures[name] = TextureObject(name)
+        ctx.next_texture += 1
+        names.append(name)
+    return names
+
+
+def delete_textures(ctx, names) -> None:
+    """Deleted objects bound to a unit are unbound first (the unit reverts to object 0)."""
+    for name in names:
+        name = int(name)
+        if name == 0:
+            continue
+        tex = ctx.textures.pop(name, None)
+        if tex is None:
+            continue
+        for unit in ctx.state.texture.units:
+            if unit.bound_2d == name:
+                unit.bound_2d = 0
+            if unit.bound_1d == name:
+                unit.bound_1d = 0
+        if tex.gpu is not None:
+            tex.gpu.release()
+            tex.gpu = None
+
+
+def is_texture(ctx, name) -> bool:
+    """A name is a texture once it has been bound (names from glGenTextures alone are not)."""
+    tex = _object(ctx, name)
+    return bool(int(name) != 0 and tex is not None and tex.target != 0)
+
+
+def bind_texture(ctx, target, name) -> None:
+    t = int(target)
+    if t in _OTHER_TARGETS:
+        raise NotEmulatedError(f"glBindTexture({_OTHER_TARGETS[t]})")
+    t = check_enum(t, _TARGETS, "texture target")
+    name = int(name)
+    unit = ctx.state.texture.units[ctx.state.texture.active]
+    if name != 0:
+        tex = _object(ctx, name)
+        if tex is None:
+            tex = ctx.textures[name] = TextureObject(name)
+        if tex.target == 0:
+            tex.target = t
+        elif tex.target != t:
+            raise invalid_operation("texture object bound to another target before")
+    if t == GL_TEXTURE_2D:
+        unit.bound_2d = name
+    else:
+        unit.bound_1d = name
+
+
+def bound(ctx, target: int) -> TextureObject:
+    """The object bound to GL_TEXTURE_2D of the active unit (INVALID_ENUM for other targets)."""
+    t = int(target)
+    if t == GL_TEXTURE_1D:
+        raise NotEmulatedError("1D textures")
+    if t in _OTHER_TARGETS:
+        raise NotEmulatedError(f"{_OTHER_TARGETS[t]} textures")
+    if t != GL_TEXTURE_2D:
+        raise invalid_enum(f"texture target 0x{t:X}")
+    name = ctx.state.texture.units[ctx.state.texture.active].bound_2d
+    return default_object(ctx) if name == 0 else ctx.textures[name]
+
+
+# -- images (sections 3.8.1 - 3.8.3) -------------------------------------------------------------
+def internal_base(internal: int) -> int:
+    i = int(internal)
+    if i in INTERNAL_FORMATS:
+        return INTERNAL_FORMATS[i]
+    if i in OTHER_INTERNAL_FORMATS:
+        if i in _DEPTH_INTERNAL:
+            return -1
+        raise NotEmulatedError(f"texture internal format {OTHER_INTERNAL_FORMATS[i]}")
+    raise invalid_value(f"texture internal format 0x{i:X}")
+
+
+def to_texels(rgba: np.ndarray, base: int) -> np.ndarray:
+    """RGBA (float64, any range) -> the stored 8-bit texels of base format ``base``.
+
+    Components are clamped to [0, 1] and rounded to nearest (Mesa's float -> unorm8).  The
+    stored layout is what shaders/ff.frag reads: luminance and intensity in R (copied to G and
+    B), alpha in A; the components a base format lacks are 0 (colour) and 1 (alpha)."""
+    c = np.rint(np.clip(rgba, 0.0, 1.0).astype(np.float32) * np.float32(255.0)).astype(np.uint8)
+    out = np.zeros(c.shape, dtype=np.uint8)
+    out[..., 3] = 255
+    if base == ALPHA:
+        out[..., 3] = c[..., 3]
+    elif base in (LUMINANCE, LUMINANCE_ALPHA, INTENSITY):
+        out[..., 0] = out[..., 1] = out[..., 2] = c[..., 0]
+        if base == LUMINANCE_ALPHA:
+            out[..., 3] = c[..., 3]
+        elif base == INTENSITY:
+            out[..., 3] = c[..., 0]
+    elif base == RGB:
+        out[..., :3] = c[..., :3]
+    else:
+        out[...] = c
+    return out
+
+
+def _check_level_size(level: int, width: int, height: int, border: int) -> None:
+    if level < 0 or level >= MAX_LEVELS:
+        raise invalid_value(f"texture level {level}")
+    if width < 0 or height < 0:
+        raise invalid_value("negative texture width or height")
+    if border not in (0, 1):
+        raise invalid_value(f"texture border {border}")
+    limit = (MAX_TEXTURE_SIZE >> level) + 2 * border
+    if width > limit or height > limit:
+        raise invalid_value(f"a {width}x{height} image is too large for level {level}")
+    if border:
+        raise NotEmulatedError("texture borders (glTexImage2D with border 1)")
+
+
+def _check_image_format(fmt: int, gltype: int, base: int, what: str) -> None:
+    """Format and type, then their agreement with the internal format (a depth format goes
+    only with a depth internal format: INVALID_OPERATION otherwise)."""
+    is_depth_fmt = int(fmt) == int(E.GL_DEPTH_COMPONENT)
+    if is_depth_fmt != (base == -1):
+        if not is_depth_fmt:
+            PX.check_format_type(fmt, gltype, what)
+        raise invalid_operation(f"{what}: depth format and non-depth internal format mixed")
+    if base == -1:
+        raise NotEmulatedError("depth textures")
+    PX.check_format_type(fmt, gltype, what)
+
+
+def tex_image_2d(ctx, target, level, internal, width, height, border, fmt, gltype,
+                 image) -> None:
+    """glTexImage2D: ``image`` is the unpacked client image (or None: undefined texels, zero
+    here)."""
+    t = int(target)
+    if t == GL_PROXY_TEXTURE_2D:
+        raise NotEmulatedError("glTexImage2D(GL_PROXY_TEXTURE_2D)")
+    if t not in (GL_TEXTURE_2D,) and t not in _OTHER_TARGETS and t != GL_TEXTURE_1D:
+        if not _is_cube_face(t):
+            raise invalid_enum(f"glTexImage2D target 0x{t:X}")
+    if t != GL_TEXTURE_2D:
+        if t == GL_TEXTURE_1D:
+            raise invalid_enum("glTexImage2D(GL_TEXTURE_1D)")
+        raise NotEmulatedError("cube-map and 3D textures")
+    level, width, height, border = int(level), int(width), int(height), int(border)
+    base = internal_base(internal)
+    _check_image_format(fmt, gltype, base, "glTexImage2D")
+    _check_level_size(level, width, height, border)
+    tex = bound(ctx, t)
+    if image is None:
+        texels = np.zeros((height, width, 4), dtype=np.uint8)
+        texels[..., 3] = 255 if base not in (ALPHA, LUMINANCE_ALPHA, INTENSITY, RGBA) else 0
+    else:
+        texels = to_texels(PX.to_rgba(PX.normalized(image), fmt), base)
+    tex.levels[level] = TextureImage(width, height, int(internal), base, texels, border)
+    _changed(tex, level)
+
+
+def _is_cube_face(t: int) -> bool:
+    return int(E.GL_TEXTURE_CUBE_MAP_POSITIVE_X) <= t <= int(E.GL_TEXTURE_CUBE_MAP_NEGATIVE_Z)
+
+
+def _sub_level(ctx, target, level, x: int, y: int, w: int, h: int, what: str):
+    """The object and level a glTexSubImage2D / glCopyTexSubImage2D writes, checked."""
+    t = int(target)
+    if t != GL_TEXTURE_2D:
+        if t in _OTHER_TARGETS or _is_cube_face(t):
+            raise NotEmulatedError("cube-map and 3D textures")
+        raise invalid_enum(f"{what} target 0x{t:X}")
+    level = int(level)
+    if level < 0 or level >= MAX_LEVELS:
+        raise invalid_value(f"texture level {level}")
+    tex = bound(ctx, t)
+    img = tex.levels.get(level)
+    if img is None:
+        raise invalid_operation(f"{what} of a level with no image")
+    if w < 0 or h < 0 or x < 0 or y < 0 or x + w > img.width or y + h > img.height:
+        raise invalid_value(f"{what} region outside the image")
+    if img.texels is None:
+        raise NotEmulatedError(f"{what} of a level GL_GENERATE_MIPMAP made")
+    return tex, img
+
+
+def _changed(tex: TextureObject, level: int) -> None:
+    tex.image_serial = next_serial()
+    if tex.generate_mipmap and level == tex.base_level:
+        generate_mipmaps(tex)
+
+
+def tex_sub_image_2d(ctx, target, level, xoffset, yoffset, width, height, fmt, gltype,
+                     image) -> None:
+    if int(target) == GL_TEXTURE_2D:
+        PX.check_format_type(fmt, gltype, "glTexSubImage2D")
+    x, y, w, h = int(xoffset), int(yoffset), int(width), int(height)
+    tex, img = _sub_level(ctx, target, level, x, y, w, h, "glTexSubImage2D")
+    if w == 0 or h == 0 or image is None:
+        return
+    img.texels[y:y + h, x:x + w] = to_texels(PX.to_rgba(PX.normalized(image), fmt), img.base)
+    _changed(tex, int(level))
+
+
+def _read_framebuffer(ctx, x: int, y: int, w: int, h: int) -> np.ndarray:
+    """The colour buffer's (h, w) RGBA rectangle at (x, y), bottom row first, as float64."""
+    data = ctx.framebuffer.read(x, y, w, h, int(E.GL_RGBA), int(E.GL_UNSIGNED_BYTE),
+                                np.uint8, 4)
+    rgba = data.astype(np.float64) / 255.0
+    if not ctx.framebuffer.alpha:
+        rgba[..., 3] = 1.0
+    return rgba
+
+
+def copy_tex_image_2d(ctx, target, level, internal, x, y, width, height, border) -> None:
+    """glCopyTexImage2D (section 3.8.2): the image comes from the colour buffer."""
+    if int(target) != GL_TEXTURE_2D:
+        raise invalid_enum(f"glCopyTexImage2D target 0x{int(target):X}")
+    level, w, h, border = int(level), int(width), int(height), int(border)
+    base = internal_base(internal)
+    if base == -1:
+        raise NotEmulatedError("depth textures")
+    _check_level_size(level, w, h, border)
+    tex = bound(ctx, target)
+    texels = to_texels(_read_framebuffer(ctx, int(x), int(y), w, h), base)
+    tex.levels[level] = TextureImage(w, h, int(internal), base, texels, border)
+    _changed(tex, level)
+
+
+def copy_tex_sub_image_2d(ctx, target, level, xoffset, yoffset, x, y, width, height) -> None:
+    xo, yo, w, h = int(xoffset), int(yoffset), int(width), int(height)
+    tex, img = _sub_level(ctx, target, level, xo, yo, w, h, "glCopyTexSubImage2D")
+    if w == 0 or h == 0:
+        return
+    img.texels[yo:yo + h, xo:xo + w] = to_texels(_read_framebuffer(ctx, int(x), int(y), w, h),
+                                                 img.base)
+    _changed(tex, int(level))
+
+
+def generate_mipmaps(tex: TextureObject) -> None:
+    """GL_GENERATE_MIPMAP (section 3.8.8): levels base+1 .. q are derived from the base level.
+    The spec leaves the filter to the implementation; Mesa on llvmpipe renders each level from
+    the one above with bilinear sampling, so glemu has the GPU do the same (the renderer calls
+    glGenerateMipmap): the levels here carry sizes and formats, texels None."""
+    img = tex.levels.get(tex.base_level)
+    if img is None:
+        return
+    w, h, level = img.width, img.height, tex.base_level
+    for lvl in [k for k in tex.levels if k > level]:
+        del tex.levels[lvl]
+    while (w > 1 or h > 1) and level < tex.max_level:
+        w, h, level = max(1, w // 2), max(1, h // 2), level + 1
+        tex.levels[level] = TextureImage(w, h, img.internal_format, img.base, None, 0)
+
+
+# -- parameters (section 3.8.4) --------------------------------------------------------------------
+_P = {int(getattr(E, n)): n for n in (
+    "GL_TEXTURE_MIN_FILTER", "GL_TEXTURE_MAG_FILTER", "GL_TEXTURE_WRAP_S", "GL_TEXTURE_WRAP_T",
+    "GL_TEXTURE_WRAP_R", "GL_TEXTURE_BORDER_COLOR", "GL_TEXTURE_PRIORITY", "GL_TEXTURE_MIN_LOD",
+    "GL_TEXTURE_MAX_LOD", "GL_TEXTURE_BASE_LEVEL", "GL_TEXTURE_MAX_LEVEL",
+    "GL_GENERATE_MIPMAP", "GL_DEPTH_TEXTURE_MODE", "GL_TEXTURE_COMPARE_MODE",
+    "GL_TEXTURE_COMPARE_FUNC", "GL_TEXTURE_RESIDENT")}
+
+
+def tex_parameter(ctx, target, pname, values, vector: bool, integer: bool) -> None:
+    """glTexParameter{i,f}[v].  ``values``: the parameter's numbers (1, or 4 for the border
+    colour).  Integer border colours map [-2^31, 2^31 - 1] to [-1, 1] (section 2.7)."""
+    t = int(target)
+    if t in _OTHER_TARGETS:
+        raise NotEmulatedError(f"glTexParameter({_OTHER_TARGETS[t]})")
+    t = check_enum(t, _TARGETS, "texture target")
+    p = int(pname)
+    name = _P.get(p)
+    if name is None or name == "GL_TEXTURE_RESIDENT":
+        raise invalid_enum(f"texture parameter 0x{p:X}")
+    tex = bound(ctx, t)
+    v0 = values[0]
+    if name == "GL_TEXTURE_BORDER_COLOR":
+        if not vector:
+            raise invalid_enum("glTexParameter scalar form with GL_TEXTURE_BORDER_COLOR")
+        if integer:
+            cols = [(2.0 * float(v) + 1.0) / 4294967295.0 for v in values[:4]]
+        else:
+            cols = [float(v) for v in values[:4]]
+        tex.border_color = tuple(min(max(float(np.float32(c)), 0.0), 1.0) for c in cols)
+    elif name == "GL_TEXTURE_MIN_FILTER":
+        tex.min_filter = check_enum(int(v0), _MIN_FILTERS, "minification filter")
+    elif name == "GL_TEXTURE_MAG_FILTER":
+        tex.mag_filter = check_enum(int(v0), _MAG_FILTERS, "magnification filter")
+    elif name in ("GL_TEXTURE_WRAP_S", "GL_TEXTURE_WRAP_T", "GL_TEXTURE_WRAP_R"):
+        setattr(tex, "wrap_" + name[-1].lower(), check_enum(int(v0), _WRAPS, "wrap mode"))
+    elif name == "GL_TEXTURE_PRIORITY":
+        tex.priority = min(max(float(v0), 0.0), 1.0)
+    elif name == "GL_TEXTURE_MIN_LOD":
+        tex.min_lod = float(np.float32(v0))
+    elif name == "GL_TEXTURE_MAX_LOD":
+        tex.max_lod = float(np.float32(v0))
+    elif name in ("GL_TEXTURE_BASE_LEVEL", "GL_TEXTURE_MAX_LEVEL"):
+        v = int(round(float(v0)))
+        if v < 0:
+            raise invalid_value(f"{name} < 0")
+        setattr(tex, "base_level" if name.endswith("BASE_LEVEL") else "max_level", v)
+    elif name == "GL_GENERATE_MIPMAP":
+        tex.generate_mipmap = float(v0) != 0.0
+        if tex.generate_mipmap:
+            generate_mipmaps(tex)
+            tex.image_serial = next_serial()
+    elif name == "GL_DEPTH_TEXTURE_MODE":
+        tex.depth_mode = check_enum(int(v0), {int(E.GL_LUMINANCE), int(E.GL_INTENSITY),
+                                              int(E.GL_ALPHA)}, "depth texture mode")
+    elif name == "GL_TEXTURE_COMPARE_MODE":
+        if int(v0) != int(E.GL_NONE):
+            check_enum(int(v0), {int(E.GL_COMPARE_R_TO_TEXTURE)}, "compare mode")
+            raise NotEmulatedError("glTexParameter(GL_TEXTURE_COMPARE_MODE)")
+    elif name == "GL_TEXTURE_COMPARE_FUNC":
+        check_enum(int(v0), {int(getattr(E, n)) for n in (
+            "GL_LEQUAL", "GL_GEQUAL", "GL_LESS", "GL_GREATER", "GL_EQUAL", "GL_NOTEQUAL",
+            "GL_ALWAYS", "GL_NEVER")}, "compare function")
+    tex.param_serial = next_serial()
+
+
+def get_tex_parameter(ctx, target, pname) -> tuple:
+    """glGetTexParameter: the values as numbers (the API layer types them)."""
+    t = int(target)
+    if t != GL_TEXTURE_2D:
+        if t in _TARGETS or t in _OTHER_TARGETS:
+            raise NotEmulatedError("glGetTexParameter of targets other than GL_TEXTURE_2D")
+        raise invalid_enum(f"texture target 0x{t:X}")
+    tex = bound(ctx, t)
+    name = _P.get(int(pname))
+    if name is None:
+        raise invalid_enum(f"texture parameter 0x{int(pname):X}")
+    return {
+        "GL_TEXTURE_MIN_FILTER": (tex.min_filter,), "GL_TEXTURE_MAG_FILTER": (tex.mag_filter,),
+        "GL_TEXTURE_WRAP_S": (tex.wrap_s,), "GL_TEXTURE_WRAP_T": (tex.wrap_t,),
+        "GL_TEXTURE_WRAP_R": (tex.wrap_r,), "GL_TEXTURE_BORDER_COLOR": tex.border_color,
+        "GL_TEXTURE_PRIORITY": (tex.priority,), "GL_TEXTURE_MIN_LOD": (tex.min_lod,),
+        "GL_TEXTURE_MAX_LOD": (tex.max_lod,), "GL_TEXTURE_BASE_LEVEL": (tex.base_level,),
+        "GL_TEXTURE_MAX_LEVEL": (tex.max_level,), "GL_GENERATE_MIPMAP": (tex.generate_mipmap,),
+        "GL_DEPTH_TEXTURE_MODE": (tex.depth_mode,),
+        "GL_TEXTURE_COMPARE_MODE": (int(E.GL_NONE),),
+        "GL_TEXTURE_COMPARE_FUNC": (int(E.GL_LEQUAL),), "GL_TEXTURE_RESIDENT": (True,),
+    }[name]
+
+
+_LEVEL_P = {int(getattr(E, n)): n for n in (
+    "GL_TEXTURE_WIDTH", "GL_TEXTURE_HEIGHT", "GL_TEXTURE_DEPTH", "GL_TEXTURE_BORDER",
+    "GL_TEXTURE_INTERNAL_FORMAT", "GL_TEXTURE_RED_SIZE", "GL_TEXTURE_GREEN_SIZE",
+    "GL_TEXTURE_BLUE_SIZE", "GL_TEXTURE_ALPHA_SIZE", "GL_TEXTURE_LUMINANCE_SIZE",
+    "GL_TEXTURE_INTENSITY_SIZE", "GL_TEXTURE_DEPTH_SIZE", "GL_TEXTURE_COMPRESSED")}
+_SIZES = {  # base -> component sizes that are 8
+    ALPHA: {"ALPHA"}, LUMINANCE: {"LUMINANCE"}, LUMINANCE_ALPHA: {"LUMINANCE", "ALPHA"},
+    INTENSITY: {"INTENSITY"}, RGB: {"RED", "GREEN", "BLUE"},
+    RGBA: {"RED", "GREEN", "BLUE", "ALPHA"}}
+
+
+def get_tex_level_parameter(ctx, target, level, pname) -> tuple:
+    t = int(target)
+    if t != GL_TEXTURE_2D:
+        if t == GL_PROXY_TEXTURE_2D:
+            raise NotEmulatedError("proxy textures")
+        raise invalid_enum(f"texture target 0x{t:X}")
+    level = int(level)
+    if level < 0 or level >= MAX_LEVELS:
+        raise invalid_value(f"texture level {level}")
+    name = _LEVEL_P.get(int(pname))
+    if name is None:
+        raise invalid_enum(f"texture level parameter 0x{int(pname):X}")
+    img = bound(ctx, t).levels.get(level)
+    if name == "GL_TEXTURE_INTERNAL_FORMAT":
+        return (img.internal_format if img is not None else 1,)
+    if img is None:
+        return (0,)
+    if name == "GL_TEXTURE_WIDTH":
+        return (img.width,)
+    if name == "GL_TEXTURE_HEIGHT":
+        return (img.height,)
+    if name == "GL_TEXTURE_DEPTH":
+        return (1,)
+    if name == "GL_TEXTURE_BORDER":
+        return (img.border,)
+    if name == "GL_TEXTURE_COMPRESSED":
+        return (False,)
+    comp = name[len("GL_TEXTURE_"):-len("_SIZE")]
+    return (8 if comp in _SIZES[img.base] else 0,)
+
+
+def base_format_enum(base: int) -> int:
+    return _BASE_ENUM[base]
+
+
+# -- texture environment (section 3.8.13) --------------------------------------------------------
+def tex_env(ctx, target, pname, values, vector: bool, integer: bool) -> None:
+    t, p = int(target), int(pname)
+    if t == int(E.GL_TEXTURE_FILTER_CONTROL):
+        raise NotEmulatedError("glTexEnv(GL_TEXTURE_FILTER_CONTROL)")
+    if t == int(E.GL_POINT_SPRITE):
+        raise NotEmulatedError("glTexEnv(GL_POINT_SPRITE)")
+    if t != int(E.GL_TEXTURE_ENV):
+        raise invalid_enum(f"glTexEnv target 0x{t:X}")
+    unit = ctx.state.texture.units[ctx.state.texture.active]
+    if p == int(E.GL_TEXTURE_ENV_MODE):
+        m = int(values[0])
+        if m == int(E.GL_COMBINE):
+            raise NotEmulatedError("glTexEnv(GL_TEXTURE_ENV_MODE, GL_COMBINE)")
+        unit.env_mode = check_enum(m, _ENV_MODES, "texture environment mode")
+    elif p == int(E.GL_TEXTURE_ENV_COLOR):
+        vals = list(values[:4]) if vector else [values[0], 0, 0, 0]
+        if integer and vector:
+            cols = [(2.0 * float(v) + 1.0) / 4294967295.0 for v in vals]
+        else:
+            # Mesa takes glTexEnvi(GL_TEXTURE_ENV_COLOR, v) as the colour (v, 0, 0, 0).
+            cols = [float(v) for v in vals]
+        unit.env_color = tuple(min(max(float(np.float32(c)), 0.0), 1.0) for c in cols)
+        ctx.state.fragment_serial = next_serial()
+    elif p in (int(E.GL_COMBINE_RGB), int(E.GL_COMBINE_ALPHA)) or (
+            int(E.GL_SOURCE0_RGB) <= p <= int(E.GL_OPERAND2_ALPHA)) or p in (
+            int(E.GL_RGB_SCALE), int(E.GL_ALPHA_SCALE)):
+        raise NotEmulatedError("glTexEnv of the GL_COMBINE parameters")
+    else:
+        raise invalid_enum(f"glTexEnv parameter 0x{p:X}")
+
+
+def get_tex_env(ctx, target, pname) -> tuple:
+    t, p = int(target), int(pname)
+    if t != int(E.GL_TEXTURE_ENV):
+        raise invalid_enum(f"glGetTexEnv target 0x{t:X}")
+    unit = ctx.state.texture.units[ctx.state.texture.active]
+    if p == int(E.GL_TEXTURE_ENV_MODE):
+        return (unit.env_mode,)
+    if p == int(E.GL_TEXTURE_ENV_COLOR):
+        return unit.env_color
+    raise invalid_enum(f"glGetTexEnv parameter 0x{p:X}")
+
+
+# -- glPushAttrib(GL_TEXTURE_BIT) ------------------------------------------------------------------
+def save_bound_params(ctx, saved_state) -> None:
+    """Called by glPushAttrib on the pushed copy: remember the bound objects' parameters."""
+    params = {}
+    for unit in ctx.state.texture.units:
+        name = unit.bound_2d
+        tex = default_object(ctx) if name == 0 else ctx.textures.get(name)
+        if tex is not None:
+            params[name] = tex.params()
+    saved_state.saved_params = params
+
+
+def restore_bound_params(ctx) -> None:
+    """Called by glPopAttrib after the texture group is restored."""
+    saved = ctx.state.texture.saved_params
+    ctx.state.texture.saved_params = None
+    if not saved:
+        return
+    for name, params in saved.items():
+        tex = default_object(ctx) if name == 0 else ctx.textures.get(name)
+        if tex is None:
+            continue
+        for k, v in params.items():
+            setattr(tex, k, v)
+        tex.param_serial = next_serial()

@@ -1,0 +1,175 @@
+"""Pixel rectangles on the GPU (GL 2.1 specification, sections 3.6.4 and 3.7) and the lit raster
+colour (section 2.13).
+
+glBitmap and glDrawPixels draw a window-aligned quad (shaders/pixel_rect.vert) whose fragments
+go through shaders/ff.frag with PIXEL_RECT defined: the bitmap or image is read per fragment
+(texelFetch), then the texture environment, fog, alpha test and the per-fragment operations
+(scissor, stencil, depth, blending ...) apply as to any fragment.  Pixel rectangles are not
+clipped to the viewport, so the quad is drawn with a viewport covering the framebuffer.
+
+Mesa's fixed-function programs read a fog coordinate of 0 for pixel rectangles, and the raster
+texture coordinates for texturing: glemu does the same.
+
+The raster colour under lighting is the front colour glemu's own vertex shader (ff.vert)
+computes for the raster position, read back with transform feedback.
+"""
+from __future__ import annotations
+
+import dataclasses
+import struct
+
+import moderngl
+import numpy as np
+
+from glemu.render.programs import ShaderCompileError, build_source
+from glemu.render.shader_key import ALPHA_CODES, FOG_CODES, SMOOTH, ShaderKey
+
+BITMAP, DRAW_PIXELS = 1, 2
+_BLOCKS = ("Transform", "Lighting", "Fragment")
+
+
+class PixelRenderer:
+    def __init__(self, mgl: moderngl.Context, renderer) -> None:
+        self.mgl = mgl
+        self.renderer = renderer
+        self._programs: dict = {}
+        self._vaos: dict = {}
+        self._scratch: dict[str, moderngl.Texture] = {}
+        self._tf_programs: dict = {}
+        self._tf_in: moderngl.Buffer | None = None
+        self._tf_out: moderngl.Buffer | None = None
+        self.draws = 0
+        self.framebuffer = None  # set by the context: the window size
+
+    # -- programs ------------------------------------------------------------------------------
+    def _build(self, vs_name: str, defines: dict, varyings=()):
+        vs, _ = build_source(vs_name, defines)
+        fs = None
+        if not varyings:
+            fs, _ = build_source("ff.frag", defines)
+        try:
+            prog = self.mgl.program(vertex_shader=vs, fragment_shader=fs,
+                                    varyings=list(varyings))
+        except Exception as exc:  # moderngl.Error
+            raise ShaderCompileError(f"{exc}\n--- {vs_name}\n{vs}\n--- ff.frag\n{fs}") from exc
+        for binding, block in enumerate(_BLOCKS):
+            if block in prog:
+                prog[block].binding = binding
+        for name, unit in (("u_texture0", 0), ("u_pixels", 1)):
+            if name in prog:
+                prog[name].value = unit
+        return prog
+
+    def _pixel_program(self, kind: int):
+        st = self.renderer.state
+        tex_key, tex = self.renderer._texture_key()
+        key = ShaderKey(
+            shade=SMOOTH, texture=tex_key,
+            fog=FOG_CODES[st.fog.mode] if st.fog.enabled else 0,
+            alpha_func=ALPHA_CODES.get(st.color.alpha_func, 0) if st.color.alpha_test else 0)
+        prog = self._programs.get((key, kind))
+        if prog is None:
+            defines = key.defines()
+            defines["PIXEL_RECT"] = str(kind)
+            prog = self._programs[(key, kind)] = self._build("pixel_rect.vert", defines)
+        return prog, tex
+
+    # -- scratch images ------------------------------------------------------------------------
+    def _image(self, kind: str, data: np.ndarray) -> moderngl.Texture:
+        """Write ``data`` (h, w, c) into the lower left corner of a reused texture."""
+        h, w = data.shape[:2]
+        comps = data.shape[2]
+        dtype = "f4" if data.dtype == np.float32 else "f1"
+        tex = self._scratch.get(kind)
+        if tex is None or tex.width < w or tex.height < h:
+            if tex is not None:
+                tex.release()
+            size = (max(64, 1 << (w - 1).bit_length()), max(64, 1 << (h - 1).bit_length()))
+            if tex is not None:
+                size = (max(size[0], tex.width), max(size[1], tex.height))
+            tex = self.mgl.texture(size, comps, dtype=dtype)
+            tex.filter = (moderngl.NEAREST, moderngl.NEAREST)
+            self._scratch[kind] = tex
+        tex.write(np.ascontiguousarray(data).tobytes(), viewport=(0, 0, w, h), alignment=1)
+        return tex
+
+    # -- drawing -------------------------------------------------------------------------------
+    def _draw(self, kind: int, x0: float, y0: float, w: int, h: int, zoom, image) -> None:
+        r = self.renderer
+        st = r.state
+        prog, tex = self._pixel_program(kind)
+        if tex is not None:
+            r.textures.sync(tex, 0)
+        image.use(1)
+        r._upload_blocks()
+        cur = st.current
+        fw, fh = self.framebuffer.size
+        x1, y1 = x0 + w * zoom[0], y0 + h * zoom[1]
+        for name, value in (
+                ("u_rect", (float(x0), float(y0), float(x1), float(y1))),
+                ("u_window", (float(fw), float(fh))),
+                ("u_raster_color", tuple(cur.raster_color)),
+                ("u_raster_texcoord", tuple(cur.raster_texcoord)),
+                ("u_pixel_rect", (float(x0), float(y0), float(zoom[0]), float(zoom[1]))),
+                ("u_pixel_depth", (float(cur.raster_position[2]), float(w), float(h), 0.0))):
+            if name in prog:  # the compiler drops what a variant does not use
+                prog[name].value = value
+        r.pipeline.apply(st, cull=None, clip_mask=0, base_mode=4)
+        r.pipeline.set_viewport((0, 0, fw, fh))
+        vao = self._vaos.get(prog.glo)
+        if vao is None:
+            vao = self._vaos[prog.glo] = self.mgl.vertex_array(prog, [])
+        vao.render(moderngl.TRIANGLE_STRIP, vertices=4)
+        r.draw_calls += 1
+        self.draws += 1
+
+    def draw_bitmap(self, x0: int, y0: int, bits: np.ndarray) -> None:
+        """``bits``: (h, w) bool, bottom row first; the lower left corner at window (x0, y0)."""
+        h, w = bits.shape
+        image = self._image("bitmap", (bits.astype(np.uint8) * 255).reshape(h, w, 1))
+        self._draw(BITMAP, x0, y0, w, h, (1.0, 1.0), image)
+
+    def draw_pixels(self, x0: int, y0: int, rgba: np.ndarray) -> None:
+        """``rgba``: (h, w, 4) uint8 or float32, bottom row first, drawn from window (x0, y0)
+        with the current pixel zoom."""
+        h, w = rgba.shape[:2]
+        px = self.renderer.state.pixel
+        image = self._image("rgba8" if rgba.dtype == np.uint8 else "rgba32f", rgba)
+        self._draw(DRAW_PIXELS, x0, y0, w, h, (px.zoom_x, px.zoom_y), image)
+
+    # -- the lit raster colour -----------------------------------------------------------------
+    def lit_color(self, obj, normal, color) -> tuple:
+        """The front primary colour ff.vert computes for a vertex at ``obj`` under the current
+        lighting state (section 2.14), read back through transform feedback."""
+        r = self.renderer
+        key, _tex = r.make_key(False)
+        key = dataclasses.replace(key, shade=SMOOTH, per_vertex_material=False, texture=None,
+                                  fog=0, alpha_func=0, clip_mask=0, poly_output=0,
+                                  poly_faces=0)
+        prog = self._tf_programs.get(key)
+        if prog is None:
+            prog = self._tf_programs[key] = self._build("ff.vert", key.defines(),
+                                                        varyings=("Varyings.front",))
+        data = struct.pack("15f", *obj, *normal, *color, 0.0, 0.0, 0.0, 1.0)
+        if self._tf_in is None:
+            self._tf_in = self.mgl.buffer(reserve=60)
+            self._tf_out = self.mgl.buffer(reserve=16)
+        self._tf_in.write(data)
+        r._upload_blocks()
+        vao = self.mgl.vertex_array(prog, [(self._tf_in, "4f 3f 4f 4f", "in_position",
+                                            "in_normal", "in_color", "in_texcoord")],
+                                    skip_errors=True)
+        vao.transform(self._tf_out, moderngl.POINTS, vertices=1)
+        vao.release()
+        r.pipeline.invalidate()
+        return tuple(float(v) for v in np.frombuffer(self._tf_out.read(), np.float32))
+
+    def release(self) -> None:
+        for obj in (*self._programs.values(), *self._vaos.values(), *self._scratch.values(),
+                    *self._tf_programs.values(), self._tf_in, self._tf_out):
+            if obj is not None:
+                obj.release()
+        self._programs.clear()
+        self._vaos.clear()
+        self._scratch.clear()
+        self._tf_programs.clear()

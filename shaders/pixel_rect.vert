@@ -1,0 +1,28 @@
+// Vertex stage of pixel rectangles (glBitmap, glDrawPixels; GL 2.1 sections 3.6.4 and 3.7): a
+// quad over the window rectangle u_rect (x0, y0, x1, y1), drawn with a viewport covering the
+// window (u_window: its size), carrying the raster colour and raster texture coordinates.  The
+// fragment stage (ff.frag with PIXEL_RECT) reads the bitmap or image and sets the depth.
+#include "varyings.glsl"
+
+uniform vec4 u_rect;
+uniform vec2 u_window;
+uniform vec4 u_raster_color;
+uniform vec4 u_raster_texcoord;
+
+out Varyings { GLEMU_VARYINGS } v_out;
+
+void main() {
+    vec2 corner = vec2(float(gl_VertexID & 1), float(gl_VertexID >> 1));
+    vec2 win = mix(u_rect.xy, u_rect.zw, corner);
+    gl_Position = vec4(win / u_window * 2.0 - 1.0, 0.0, 1.0);
+    vec4 c = clamp(u_raster_color, 0.0, 1.0);
+    v_out.front = c;
+    v_out.back = c;
+    v_out.front2 = vec4(0.0);
+    v_out.back2 = vec4(0.0);
+    v_out.texcoord = u_raster_texcoord;
+    v_out.fogcoord = 0.0;  // Mesa's fog coordinate for pixel rectangles
+    v_out.eye_pos = vec3(0.0);
+    v_out.eye_normal = vec3(0.0, 0.0, 1.0);
+    v_out.facing = 1.0;
+}
