@@ -26,6 +26,7 @@ from glemu.render.framebuffer import Framebuffer
 from glemu.render.renderer import Renderer
 from glemu.state import GLState, next_serial
 from glemu.state.lighting import Material
+from glemu.state.pixels import PixelStoreState
 
 GL_NO_ERROR = 0
 GL_INVALID_OPERATION = 0x0502
@@ -69,6 +70,8 @@ class Context:
             self.state.color.draw_buffer = self.state.color.read_buffer = 0x0404  # GL_FRONT
         self.renderer = Renderer(self.mgl, self.raw, self.state)
         self.renderer.texture_lookup = self.textures_get
+        self.renderer.pixels.framebuffer = self.framebuffer
+        self.pixel_store = PixelStoreState()
         self.error = GL_NO_ERROR
         self.lists: dict[int, DL.DisplayList] = {}
         self.compiling: DL.ListBuilder | None = None
@@ -135,6 +138,7 @@ class Context:
                 tex.gpu.release()
         self.textures.clear()
         self.client = None
+        self.pixel_store = PixelStoreState()
         self.compiling = None
         self.attrib_stack.clear()
         self.client_attrib_stack.clear()

@@ -11,6 +11,15 @@ out vec4 frag_color;
 #ifdef TEXTURE_2D
 uniform sampler2D u_texture0;
 #endif
+#ifdef PIXEL_RECT
+// glBitmap (PIXEL_RECT 1) and glDrawPixels (2): the fragments of a pixel rectangle drawn by
+// shaders/pixel_rect.vert; u_pixels holds the bitmap / the image in its lower left corner,
+// u_pixel_rect its window origin (xy) and the pixel zoom (zw), u_pixel_depth the raster
+// position's window z (x) and the image's width and height (yz).
+uniform sampler2D u_pixels;
+uniform vec4 u_pixel_rect;
+uniform vec4 u_pixel_depth;
+#endif
 
 bool glemu_front_facing() {
 #ifdef USE_GEOMETRY
@@ -55,6 +64,30 @@ vec4 glemu_texture_env(vec4 cf, vec4 t) {
 #endif
     return vec4(c, a);
 }
+
+// The texel lookup of section 3.8.8.  TEX_CLAMP (glemu/render/textures.py clamp_code): bits 0
+// and 1 emulate GL_CLAMP with a linear filter on s and t (clamp to [0, 1], then the sampler's
+// GL_CLAMP_TO_BORDER reads the border colour half a texel outside); bit 2: mipmapped, the level
+// of detail from the unclamped coordinates.
+vec4 glemu_texture_lookup(vec4 tc) {
+#if TEX_CLAMP == 0
+    return textureProj(u_texture0, tc);
+#else
+    vec2 st = tc.xy / tc.w;
+    vec2 c = st;
+#if (TEX_CLAMP & 1) != 0
+    c.x = clamp(c.x, 0.0, 1.0);
+#endif
+#if (TEX_CLAMP & 2) != 0
+    c.y = clamp(c.y, 0.0, 1.0);
+#endif
+#if (TEX_CLAMP & 4) != 0
+    return textureGrad(u_texture0, c, dFdx(st), dFdy(st));
+#else
+    return texture(u_texture0, c);
+#endif
+#endif
+}
 #endif
 
 void main() {
@@ -80,9 +113,20 @@ void main() {
     secondary = v_in.front2;
 #endif
 #endif
+#ifdef PIXEL_RECT
+    ivec2 texel = ivec2(floor((gl_FragCoord.xy - u_pixel_rect.xy) / u_pixel_rect.zw));
+    texel = clamp(texel, ivec2(0), ivec2(u_pixel_depth.yz) - 1);
+    vec4 pixel = texelFetch(u_pixels, texel, 0);
+#if PIXEL_RECT == 1
+    if (pixel.r < 0.5) discard;
+#else
+    primary = pixel;
+#endif
+    gl_FragDepth = u_pixel_depth.x;
+#endif
     vec4 color = primary;
 #ifdef TEXTURE_2D
-    color = glemu_texture_env(color, textureProj(u_texture0, v_in.texcoord));
+    color = glemu_texture_env(color, glemu_texture_lookup(v_in.texcoord));
 #endif
 #ifdef SEPARATE_SPECULAR
     color.rgb = clamp(color.rgb + secondary.rgb, 0.0, 1.0);

@@ -27,6 +27,7 @@ _GROUPS = [
     (int(E.GL_HINT_BIT), ("hints",)),
     (int(E.GL_LIST_BIT), ("lists",)),
     (int(E.GL_TEXTURE_BIT), ("texture",)),
+    (int(E.GL_PIXEL_MODE_BIT), ("pixel",)),
 ]
 _TRANSFORM_FIELDS = ("matrix_mode", "normalize", "rescale_normal", "clip_planes", "clip_enabled")
 _VIEWPORT_FIELDS = ("viewport", "depth_range")
@@ -41,6 +42,10 @@ def push_attrib(ctx, mask: int) -> None:
         if mask & bit:
             for n in names:
                 saved[n] = copy.deepcopy(getattr(s, n))
+    if "texture" in saved:
+        from glemu.commands.texture import save_bound_params
+
+        save_bound_params(ctx, saved["texture"])
     if mask & int(E.GL_TRANSFORM_BIT):
         saved["transform"] = {f: copy.deepcopy(getattr(s.transform, f)) for f in _TRANSFORM_FIELDS}
     if mask & int(E.GL_VIEWPORT_BIT):
@@ -61,6 +66,10 @@ def pop_attrib(ctx) -> None:
         for n in names:
             if n in saved:
                 setattr(s, n, saved[n])
+    if "texture" in saved:
+        from glemu.commands.texture import restore_bound_params
+
+        restore_bound_params(ctx)
     if "transform" in saved:
         for f, v in saved["transform"].items():
             setattr(s.transform, f, v)
@@ -79,6 +88,7 @@ def pop_attrib(ctx) -> None:
 
 
 _CLIENT_VERTEX_ARRAY_BIT = int(E.GL_CLIENT_VERTEX_ARRAY_BIT)
+_CLIENT_PIXEL_STORE_BIT = int(E.GL_CLIENT_PIXEL_STORE_BIT)
 
 
 def push_client_attrib(ctx, mask: int) -> None:
@@ -90,6 +100,8 @@ def push_client_attrib(ctx, mask: int) -> None:
         saved["arrays"] = {n: copy.copy(getattr(ca, n))
                            for n in ("vertex", "normal", "color", "texcoord", "edge")}
         saved["bindings"] = (ca.array_buffer, ca.element_buffer)
+    if mask & _CLIENT_PIXEL_STORE_BIT:
+        saved["pixel_store"] = copy.copy(ctx.pixel_store)
     ctx.client_attrib_stack.append(saved)
 
 
@@ -101,3 +113,5 @@ def pop_client_attrib(ctx) -> None:
         for n, v in saved["arrays"].items():
             setattr(ctx.client, n, v)
         ctx.client.array_buffer, ctx.client.element_buffer = saved["bindings"]
+    if "pixel_store" in saved:
+        ctx.pixel_store = saved["pixel_store"]

@@ -165,6 +165,13 @@ def _getters() -> dict[int, Callable]:
     add("GL_TEXTURE_BINDING_2D", lambda c: (tu(c).bound_2d,))
     add("GL_ACTIVE_TEXTURE", lambda c: (int(E.GL_TEXTURE0) + c.state.texture.active,))
     add("GL_CLIENT_ACTIVE_TEXTURE", lambda c: (int(E.GL_TEXTURE0),))
+    # pixel storage, zoom, texture environment
+    from glemu.commands import pixels as PX
+
+    for code in PX._STORE_FIELDS:
+        g[code] = lambda c, code=code: (PX.store_value(c, code),)
+    add("GL_ZOOM_X", lambda c: (c.state.pixel.zoom_x,))
+    add("GL_ZOOM_Y", lambda c: (c.state.pixel.zoom_y,))
     # hints
     for name in ("GL_PERSPECTIVE_CORRECTION_HINT", "GL_POINT_SMOOTH_HINT", "GL_LINE_SMOOTH_HINT",
                  "GL_POLYGON_SMOOTH_HINT", "GL_FOG_HINT", "GL_GENERATE_MIPMAP_HINT",

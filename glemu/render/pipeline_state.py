@@ -87,6 +87,11 @@ class PipelineState:
         for i in range(8):
             self._cap(GL_CLIP_DISTANCE0 + i, bool(clip_mask >> i & 1))
 
+    def set_viewport(self, viewport: tuple[int, int, int, int]) -> None:
+        """A viewport other than the GL state's (pixel rectangles cover the whole window); the
+        next ``apply`` puts the state's back."""
+        self._set("viewport", tuple(viewport), lambda v: self.raw.glViewport(*v))
+
     def apply_clear(self, s: GLState) -> None:
         """The state glClear honours: the masks, the scissor test and the clear values."""
         raw = self.raw

@@ -14,6 +14,7 @@ from glemu.geometry import primitives as P
 from glemu.render import uniforms
 from glemu.render.geometry_source import StaticSource, StreamSource, _Buffers
 from glemu.render.pipeline_state import PipelineState
+from glemu.render.pixels import PixelRenderer
 from glemu.render.programs import ProgramCache
 from glemu.render.shader_key import (
     ALPHA_CODES,
@@ -24,7 +25,7 @@ from glemu.render.shader_key import (
     TEX_ENV_CODES,
     ShaderKey,
 )
-from glemu.render.textures import TextureManager, is_complete
+from glemu.render.textures import TextureManager, clamp_code, is_complete
 from glemu.state import GLState
 
 GL_FLAT, GL_PHONG_WIN = 0x1D00, 0x80EA
@@ -40,7 +41,7 @@ class Renderer:
         self.state = state
         self.programs = ProgramCache(mgl)
         self.pipeline = PipelineState(raw)
-        self.textures = TextureManager(mgl)
+        self.textures = TextureManager(mgl, raw._get)
         self.stream = StreamSource(mgl)
         self.poly_stream = StreamSource(mgl)
         self._ubo = [mgl.buffer(reserve=size, dynamic=True) for size in
@@ -51,6 +52,7 @@ class Renderer:
         self.uniform_uploads = 0
         self.draw_calls = 0
         self.texture_lookup = None  # set by the context: name -> TextureObject
+        self.pixels = PixelRenderer(mgl, self)  # glBitmap, glDrawPixels, lit raster colour
 
     # -- keys ----------------------------------------------------------------------------------
     def _texture_key(self):
@@ -61,7 +63,8 @@ class Renderer:
         tex = self.texture_lookup(unit.bound_2d)
         if tex is None or not is_complete(tex):
             return None, None
-        return (TEX_ENV_CODES[unit.env_mode], tex.levels[0][3]), tex
+        return (TEX_ENV_CODES[unit.env_mode], tex.levels[tex.base_level].base,
+                clamp_code(tex)), tex
 
     def make_key(self, per_vertex_material: bool, poly_output: int = 0,
                  poly_faces: int = 0) -> tuple[ShaderKey, object]:
@@ -221,6 +224,7 @@ class Renderer:
             self.draw_calls += 1
 
     def release(self) -> None:
+        self.pixels.release()
         self.programs.release()
         self.stream.release()
         self.poly_stream.release()

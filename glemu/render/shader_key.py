@@ -34,8 +34,8 @@ class ShaderKey:
     rescale_normal: bool = False
     shade: int = SMOOTH
     per_vertex_material: bool = False
-    #: (TEX_ENV code, TEX_FORMAT code) when 2D texturing is on, else None.
-    texture: tuple[int, int] | None = None
+    #: (TEX_ENV code, TEX_FORMAT code, TEX_CLAMP code) when 2D texturing is on, else None.
+    texture: tuple[int, int, int] | None = None
     fog: int = 0
     alpha_func: int = 0
     clip_mask: int = 0
@@ -80,6 +80,7 @@ class ShaderKey:
             d["TEXTURE_2D"] = "1"
             d["TEX_ENV"] = str(self.texture[0])
             d["TEX_FORMAT"] = str(self.texture[1])
+            d["TEX_CLAMP"] = str(self.texture[2])
         d["FOG_MODE"] = str(self.fog)
         d["ALPHA_FUNC"] = str(self.alpha_func)
         d["CLIP_PLANE_MASK"] = str(self.clip_mask)

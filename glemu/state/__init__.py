@@ -20,6 +20,7 @@ from glemu.state.fragment import (
     StencilState,
 )
 from glemu.state.lighting import LightingState
+from glemu.state.pixels import PixelState
 from glemu.state.texture import TextureState
 from glemu.state.transform import TransformState
 
@@ -54,6 +55,7 @@ class GLState:
     scissor: ScissorState = field(default_factory=ScissorState)
     fog: FogState = field(default_factory=FogState)
     texture: TextureState = field(default_factory=TextureState)
+    pixel: PixelState = field(default_factory=PixelState)
     hints: HintState = field(default_factory=HintState)
     lists: ListState = field(default_factory=ListState)
     multisample: bool = True
