@@ -1,5 +1,8 @@
 // Fragment stage: face selection for two-sided lighting, per-fragment lighting (GL_PHONG_WIN),
 // texture environment (section 3.8.13), colour sum (3.9), fog (3.10), alpha test (4.1.4).
+#if defined(TEX_CLAMP) && (TEX_CLAMP & 4) != 0
+#extension GL_ARB_texture_query_lod : enable
+#endif
 #include "blocks.glsl"
 #include "material.glsl"
 #include "lighting.glsl"
@@ -68,7 +71,7 @@ vec4 glemu_texture_env(vec4 cf, vec4 t) {
 // The texel lookup of section 3.8.8.  TEX_CLAMP (glemu/render/textures.py clamp_code): bits 0
 // and 1 emulate GL_CLAMP with a linear filter on s and t (clamp to [0, 1], then the sampler's
 // GL_CLAMP_TO_BORDER reads the border colour half a texel outside); bit 2: mipmapped, the level
-// of detail from the unclamped coordinates.
+// of detail from the unclamped coordinates (the driver's own, queried, where it can be).
 vec4 glemu_texture_lookup(vec4 tc) {
 #if TEX_CLAMP == 0
     return textureProj(u_texture0, tc);
@@ -82,7 +85,11 @@ vec4 glemu_texture_lookup(vec4 tc) {
     c.y = clamp(c.y, 0.0, 1.0);
 #endif
 #if (TEX_CLAMP & 4) != 0
+#ifdef GL_ARB_texture_query_lod
+    return textureLod(u_texture0, c, textureQueryLOD(u_texture0, st).y);
+#else
     return textureGrad(u_texture0, c, dFdx(st), dFdy(st));
+#endif
 #else
     return texture(u_texture0, c);
 #endif
