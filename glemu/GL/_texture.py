@@ -165,7 +165,8 @@ def _shape(values, dtype):
 
 
 def _colour_ints(values):
-    return [int(round(float(v) * 2147483647.0)) for v in values]
+    """Colours as integers (section 6.1.2), truncated as Mesa's FLOAT_TO_INT does."""
+    return [int(float(np.float32(v)) * 2147483647.0) for v in values]
 
 
 def glGetTexParameteriv(target, pname):

@@ -307,6 +307,8 @@ def copy_tex_image_2d(ctx, target, level, internal, x, y, width, height, border)
     if int(target) != GL_TEXTURE_2D:
         raise invalid_enum(f"glCopyTexImage2D target 0x{int(target):X}")
     level, w, h, border = int(level), int(width), int(height), int(border)
+    if int(internal) not in INTERNAL_FORMATS and int(internal) not in OTHER_INTERNAL_FORMATS:
+        raise invalid_enum(f"glCopyTexImage2D internal format 0x{int(internal):X} (Mesa)")
     base = internal_base(internal)
     if base == -1:
         raise NotEmulatedError("depth textures")
