@@ -16,12 +16,12 @@ uniform sampler2D u_texture0;
 #endif
 #ifdef PIXEL_RECT
 // glBitmap (PIXEL_RECT 1) and glDrawPixels (2): the fragments of a pixel rectangle drawn by
-// shaders/pixel_rect.vert; u_pixels holds the bitmap / the image in its lower left corner,
-// u_pixel_rect its window origin (xy) and the pixel zoom (zw), u_pixel_depth the raster
-// position's window z (x) and the image's width and height (yz).
+// shaders/pixel_rect.vert.  u_pixels holds the bitmap / the image in its lower left corner,
+// v_pixel_uv runs 0 .. 1 over the rectangle; u_pixel_depth: the raster position's window z
+// (x) and the image's width and height (yz).
 uniform sampler2D u_pixels;
-uniform vec4 u_pixel_rect;
 uniform vec4 u_pixel_depth;
+in vec2 v_pixel_uv;
 #endif
 
 bool glemu_front_facing() {
@@ -121,7 +121,7 @@ void main() {
 #endif
 #endif
 #ifdef PIXEL_RECT
-    ivec2 texel = ivec2(floor((gl_FragCoord.xy - u_pixel_rect.xy) / u_pixel_rect.zw));
+    ivec2 texel = ivec2(floor(v_pixel_uv * u_pixel_depth.yz));
     texel = clamp(texel, ivec2(0), ivec2(u_pixel_depth.yz) - 1);
     vec4 pixel = texelFetch(u_pixels, texel, 0);
 #if PIXEL_RECT == 1

@@ -10,11 +10,16 @@ uniform vec4 u_raster_color;
 uniform vec4 u_raster_texcoord;
 
 out Varyings { GLEMU_VARYINGS } v_out;
+out vec2 v_pixel_uv;  // 0 .. 1 over the rectangle, as Mesa's quad's texture coordinates
 
 void main() {
-    vec2 corner = vec2(float(gl_VertexID & 1), float(gl_VertexID >> 1));
+    // A fan from the rectangle's origin corner, the vertex order of Mesa's st_draw_quad: the
+    // plane equations of the image coordinate, so its rounding at texel edges under a
+    // fractional zoom, are then Mesa's.
+    vec2 corner = vec2(vec4(0.0, 1.0, 1.0, 0.0)[gl_VertexID], vec4(0.0, 0.0, 1.0, 1.0)[gl_VertexID]);
     vec2 win = mix(u_rect.xy, u_rect.zw, corner);
     gl_Position = vec4(win / u_window * 2.0 - 1.0, 0.0, 1.0);
+    v_pixel_uv = corner;
     vec4 c = clamp(u_raster_color, 0.0, 1.0);
     v_out.front = c;
     v_out.back = c;

@@ -8,7 +8,9 @@ go through shaders/ff.frag with PIXEL_RECT defined: the bitmap or image is read 
 clipped to the viewport, so the quad is drawn with a viewport covering the framebuffer.
 
 Mesa's fixed-function programs read a fog coordinate of 0 for pixel rectangles, and the raster
-texture coordinates for texturing: glemu does the same.
+texture coordinates for texturing: glemu does the same.  glDrawPixels follows Mesa's geometry
+(st_cb_drawpixels): the rectangle's y from int(y + height * zoom_y), the image coordinate
+interpolated over a fan in Mesa's vertex order, so fractional zooms pick Mesa's texels.
 
 The raster colour under lighting is the front colour glemu's own vertex shader (ff.vert)
 computes for the raster position, read back with transform feedback.
@@ -110,7 +112,6 @@ class PixelRenderer:
                 ("u_window", (float(fw), float(fh))),
                 ("u_raster_color", tuple(cur.raster_color)),
                 ("u_raster_texcoord", tuple(cur.raster_texcoord)),
-                ("u_pixel_rect", (float(x0), float(y0), float(zoom[0]), float(zoom[1]))),
                 ("u_pixel_depth", (float(cur.raster_position[2]), float(w), float(h), 0.0))):
             if name in prog:  # the compiler drops what a variant does not use
                 prog[name].value = value
@@ -119,7 +120,7 @@ class PixelRenderer:
         vao = self._vaos.get(prog.glo)
         if vao is None:
             vao = self._vaos[prog.glo] = self.mgl.vertex_array(prog, [])
-        vao.render(moderngl.TRIANGLE_STRIP, vertices=4)
+        vao.render(moderngl.TRIANGLE_FAN, vertices=4)
         r.draw_calls += 1
         self.draws += 1
 
@@ -135,7 +136,11 @@ class PixelRenderer:
         h, w = rgba.shape[:2]
         px = self.renderer.state.pixel
         image = self._image("rgba8" if rgba.dtype == np.uint8 else "rgba32f", rgba)
-        self._draw(DRAW_PIXELS, x0, y0, w, h, (px.zoom_x, px.zoom_y), image)
+        # Mesa places the rectangle's far y edge at int(y + height * zoom_y).
+        zy = np.float32(px.zoom_y)
+        top = np.float32(y0) + np.float32(h) * zy
+        y_shift = float(np.float32(int(top)) - top)
+        self._draw(DRAW_PIXELS, x0, y0 + y_shift, w, h, (px.zoom_x, px.zoom_y), image)
 
     # -- the lit raster colour -----------------------------------------------------------------
     def lit_color(self, obj, normal, color) -> tuple:
