@@ -157,8 +157,8 @@ def test_bitmap_window_pos_outside_viewport(diff):
 
 
 @pytest.mark.parametrize("modes", [
-    dict(alignment=4), dict(alignment=2, lsb=True), dict(alignment=1, row_length=24,
-                                                         skip_pixels=3, skip_rows=2)])
+    {"alignment": 4}, {"alignment": 2, "lsb": True},
+    {"alignment": 1, "row_length": 24, "skip_pixels": 3, "skip_rows": 2}])
 def test_bitmap_unpack_modes(diff, modes):
     """GL_UNPACK_ALIGNMENT, LSB_FIRST, ROW_LENGTH, SKIP_PIXELS, SKIP_ROWS for bitmaps."""
     data = RNG.integers(0, 256, 256, dtype=np.uint8)

@@ -128,7 +128,7 @@ def glDrawPixels(width, height, format, type, pixels):
 
 
 def _int(v) -> int:
-    return int(round(v)) if isinstance(v, float) else int(v)
+    return round(v) if isinstance(v, float) else int(v)
 
 
 def _draw_typed(gltype, dtype):

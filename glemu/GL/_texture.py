@@ -14,7 +14,7 @@ _INT_PNAMES_AS_COLOR = {int(E.GL_TEXTURE_BORDER_COLOR), int(E.GL_TEXTURE_ENV_COL
 
 def _int(v) -> int:
     """PyOpenGL's asIntConverter for dimensions: floats are rounded."""
-    return int(round(v)) if isinstance(v, float) else int(v)
+    return round(v) if isinstance(v, float) else int(v)
 
 
 def _unpacked(ctx, width, height, fmt, gltype, pixels):
@@ -175,7 +175,7 @@ def glGetTexParameteriv(target, pname):
         return None
     if int(pname) in _INT_PNAMES_AS_COLOR:
         return _shape(_colour_ints(v), np.int32)
-    return _shape([int(round(float(x))) for x in v], np.int32)
+    return _shape([round(float(x)) for x in v], np.int32)
 
 
 def glGetTexParameterfv(target, pname):

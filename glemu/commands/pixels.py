@@ -48,7 +48,7 @@ def pixel_store(ctx, pname, value, is_float: bool = False) -> None:
     if name.endswith(("swap_bytes", "lsb_first")):
         v = bool(float(value) != 0.0)
     else:
-        v = int(round(float(value))) if is_float else int(value)
+        v = round(float(value)) if is_float else int(value)
         if name.endswith("alignment"):
             if v not in (1, 2, 4, 8):
                 raise invalid_value(f"alignment {v}")
@@ -300,7 +300,7 @@ def bitmap(ctx, width, height, xorig, yorig, xmove, ymove, bits) -> None:
 
 
 def _iround(v: float) -> int:
-    return int(math.floor(abs(v) + 0.5)) * (1 if v >= 0 else -1)
+    return math.floor(abs(v) + 0.5) * (1 if v >= 0 else -1)
 
 
 def draw_pixels(ctx, width, height, fmt, gltype, rgba) -> None:

@@ -228,9 +228,9 @@ def tex_image_2d(ctx, target, level, internal, width, height, border, fmt, gltyp
     t = int(target)
     if t == GL_PROXY_TEXTURE_2D:
         raise NotEmulatedError("glTexImage2D(GL_PROXY_TEXTURE_2D)")
-    if t not in (GL_TEXTURE_2D,) and t not in _OTHER_TARGETS and t != GL_TEXTURE_1D:
-        if not _is_cube_face(t):
-            raise invalid_enum(f"glTexImage2D target 0x{t:X}")
+    if t not in (GL_TEXTURE_2D, GL_TEXTURE_1D) and t not in _OTHER_TARGETS \
+            and not _is_cube_face(t):
+        raise invalid_enum(f"glTexImage2D target 0x{t:X}")
     if t != GL_TEXTURE_2D:
         if t == GL_TEXTURE_1D:
             raise invalid_enum("glTexImage2D(GL_TEXTURE_1D)")
@@ -388,7 +388,7 @@ def tex_parameter(ctx, target, pname, values, vector: bool, integer: bool) -> No
     elif name == "GL_TEXTURE_MAX_LOD":
         tex.max_lod = float(np.float32(v0))
     elif name in ("GL_TEXTURE_BASE_LEVEL", "GL_TEXTURE_MAX_LEVEL"):
-        v = int(round(float(v0)))
+        v = round(float(v0))
         if v < 0:
             raise invalid_value(f"{name} < 0")
         setattr(tex, "base_level" if name.endswith("BASE_LEVEL") else "max_level", v)
