@@ -23,7 +23,7 @@ from glemu import _enums as E
 from glemu.commands import pixels as PX
 from glemu.error import NotEmulatedError
 
-__all__ = ["gluScaleImage", "gluBuild2DMipmaps"]
+__all__ = ["gluBuild2DMipmaps", "gluScaleImage"]
 
 F32 = np.float32
 GLU_INVALID_ENUM, GLU_INVALID_VALUE, GLU_INVALID_OPERATION = 100900, 100901, 100904
@@ -170,6 +170,11 @@ def _scale_ubyte(img: np.ndarray, wout: int, hout: int) -> np.ndarray:
     one = F32(1.0)
     lowy_int, lowy_f = 0, F32(0.0)
     highy_int, highy_f = convy_int, convy_f
+
+    def add(totals, offset, weight):
+        for k in range(comps):
+            totals[k] = totals[k] + data[offset + k] * weight
+
     for i in range(hout):
         if highy_int >= hin:
             highy_int = hin - 1
@@ -179,29 +184,25 @@ def _scale_ubyte(img: np.ndarray, wout: int, hout: int) -> np.ndarray:
             totals = [F32(0.0)] * comps
             xindex = lowx_int * comps
 
-            def add(offset, weight):
-                for k in range(comps):
-                    totals[k] = totals[k] + data[offset + k] * weight
-
             if highy_int > lowy_int and highx_int > lowx_int:
                 y_pct = one - lowy_f
                 t = xindex + lowy_int * ysize
-                add(t, y_pct * (one - lowx_f))
+                add(totals, t, y_pct * (one - lowx_f))
                 left = t
                 for _ in range(lowx_int + 1, highx_int):
                     t += comps
-                    add(t, y_pct)
+                    add(totals, t, y_pct)
                 t += comps
                 right = t
-                add(t, y_pct * highx_f)
+                add(totals, t, y_pct * highx_f)
                 y_pct = highy_f
                 t = xindex + highy_int * ysize
-                add(t, y_pct * (one - lowx_f))
+                add(totals, t, y_pct * (one - lowx_f))
                 for _ in range(lowx_int + 1, highx_int):
                     t += comps
-                    add(t, y_pct)
+                    add(totals, t, y_pct)
                 t += comps
-                add(t, y_pct * highx_f)
+                add(totals, t, y_pct * highx_f)
                 for _ in range(lowy_int + 1, highy_int):
                     left += ysize
                     right += ysize
@@ -211,23 +212,23 @@ def _scale_ubyte(img: np.ndarray, wout: int, hout: int) -> np.ndarray:
             elif highy_int > lowy_int:
                 x_pct = highx_f - lowx_f
                 t = xindex + lowy_int * ysize
-                add(t, (one - lowy_f) * x_pct)
+                add(totals, t, (one - lowy_f) * x_pct)
                 for _ in range(lowy_int + 1, highy_int):
                     t += ysize
-                    add(t, x_pct)
+                    add(totals, t, x_pct)
                 t += ysize
-                add(t, x_pct * highy_f)
+                add(totals, t, x_pct * highy_f)
             elif highx_int > lowx_int:
                 y_pct = highy_f - lowy_f
                 t = xindex + lowy_int * ysize
-                add(t, (one - lowx_f) * y_pct)
+                add(totals, t, (one - lowx_f) * y_pct)
                 for _ in range(lowx_int + 1, highx_int):
                     t += comps
-                    add(t, y_pct)
+                    add(totals, t, y_pct)
                 t += comps
-                add(t, y_pct * highx_f)
+                add(totals, t, y_pct * highx_f)
             else:
-                add(xindex + lowy_int * ysize, (highy_f - lowy_f) * (highx_f - lowx_f))
+                add(totals, xindex + lowy_int * ysize, (highy_f - lowy_f) * (highx_f - lowx_f))
             t0 = xindex + comps + (lowy_int + 1) * ysize
             for _ in range(lowy_int + 1, highy_int):
                 t = t0
