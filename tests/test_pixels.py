@@ -368,6 +368,10 @@ def test_errors_match_mesa(diff):
         ("glPixelStorei", (PGL.GL_UNPACK_ALIGNMENT, 3)),
         ("glPixelStorei", (PGL.GL_UNPACK_ROW_LENGTH, -1)),
         ("glPixelStoref", (PGL.GL_UNPACK_ALIGNMENT, 2.0)),
+        ("glRasterPos2f", (0.0, 0.0)),
+        ("glDrawPixels", (2, 2, PGL.GL_RGBA, PGL.GL_UNSIGNED_BYTE, None)),
+        ("glBitmap", (8, 8, 0, 0, 3, 0, None)),
+        ("glDrawPixels", (2, 2, PGL.GL_DEPTH_COMPONENT, PGL.GL_BITMAP, z)),
     ]
     diff.mesa.make_current()
     expected = _errors(PGL, PGLError, calls)

@@ -14,7 +14,8 @@ import math
 import numpy as np
 
 from glemu import _enums as E
-from glemu.commands.errors import invalid_enum, invalid_operation, invalid_value
+from glemu.commands.errors import GL_OUT_OF_MEMORY, invalid_enum, invalid_value
+from glemu.context import GLErrorCode
 from glemu.error import NotEmulatedError
 from glemu.state.pixels import PixelStoreState
 
@@ -314,6 +315,8 @@ def draw_pixels(ctx, width, height, fmt, gltype, rgba) -> None:
     if not cur.raster_valid or int(width) == 0 or int(height) == 0:
         return
     if rgba is None:
-        raise invalid_operation("glDrawPixels without pixel data")
+        # No client memory (and no pixel buffer object): undefined in GL; Mesa reports
+        # GL_OUT_OF_MEMORY.
+        raise GLErrorCode(GL_OUT_OF_MEMORY, "glDrawPixels without pixel data")
     rx, ry = cur.raster_position[:2]
     ctx.renderer.pixels.draw_pixels(_iround(rx), _iround(ry), rgba)
