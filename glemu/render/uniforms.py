@@ -22,6 +22,14 @@ LIGHTING_SIZE = 16 + 8 * 112 + 2 * 80
 FRAGMENT_SIZE = 5 * 16
 
 
+def aliased_point_size(size: float) -> float:
+    """The width of an aliased point (GL 2.1 section 3.3.1: the size rounded to an integer, at
+    least 1), as Mesa rounds it: halves round down (2.5 -> 2, 4.5 -> 4), clamped to the
+    GL_ALIASED_POINT_SIZE_RANGE of 1 .. 255.  The core-profile rasterizer would otherwise
+    cover the pixel centres inside a square of the unrounded size."""
+    return float(min(max(math.ceil(size - 0.5), 1), 255))
+
+
 def transform_block(state: GLState) -> bytes:
     t = state.transform
     mv = t.modelview.top
@@ -32,7 +40,7 @@ def transform_block(state: GLState) -> bytes:
     r = math.sqrt(inv[0][2] ** 2 + inv[1][2] ** 2 + inv[2][2] ** 2)
     rescale = 1.0 / r if r > 0.0 else 1.0
     planes = b"".join(_F4.pack(*p) for p in t.clip_planes)
-    misc = _F4.pack(rescale, state.point.size, 0.0, 0.0)
+    misc = _F4.pack(rescale, aliased_point_size(state.point.size), 0.0, 0.0)
     # glm's to_bytes() is column-major, as GL wants (bytes(m) would be row-major).
     return b"".join((mv.to_bytes(), t.projection.top.to_bytes(), nm.to_bytes(),
                      t.texture.top.to_bytes(), planes, misc))
