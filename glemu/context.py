@@ -228,8 +228,8 @@ class Context:
             rec.reset()
             return
         lt = self.state.lighting
-        vertices, materials, segments, mat_events = rec.take(lt.materials[0],
-                                                                         lt.materials[1])
+        vertices, materials, segments, mat_events = rec.take(
+            lt.materials[0], lt.materials[1], quad_split=self.renderer.mesa_quad_split)
         self.renderer.draw_dynamic(vertices, materials, segments)
         self._apply_material_events(mat_events)
         self._sync_current_from_recorder()

@@ -12,10 +12,14 @@ _INDEX_TYPES = {int(E.GL_UNSIGNED_BYTE): np.uint8, int(E.GL_UNSIGNED_SHORT): np.
                 int(E.GL_UNSIGNED_INT): np.uint32}
 
 
-def _segments(mode: int, count: int, edge_flags: np.ndarray | None, remap=None) -> list:
+def _segments(mode: int, count: int, edge_flags: np.ndarray | None, remap=None,
+              along_02: np.ndarray | None = None) -> list:
     base = P.BASE[mode]
-    idx = P.indices(mode, count)
-    edges = P.polygon_edges(mode, count)
+    if along_02 is not None and along_02.any():
+        idx, edges = P.quad_indices(along_02)
+    else:
+        idx = P.indices(mode, count)
+        edges = P.polygon_edges(mode, count)
     if edges is not None and edge_flags is not None:
         edges = edges & edge_flags[idx.reshape(-1, 3)]
     if remap is not None:
@@ -49,7 +53,11 @@ def draw_arrays(ctx, mode: int, first: int, count: int) -> None:
     ctx.close_list_chunk()
     n, c, t = _current_or_nan(ctx)
     vertices = ca.gather(first, count, n, c, t)
-    _emit(ctx, vertices, _segments(m, count, ca.edge_flags(first, count)))
+    along = None
+    if m == P.GL_QUADS and ctx.compiling is None:
+        # Mesa compiles arrays into display lists as indexed draws, which keep the usual split.
+        along = ctx.renderer.mesa_quad_split(vertices[:, 0:4])
+    _emit(ctx, vertices, _segments(m, count, ca.edge_flags(first, count), along_02=along))
 
 
 def element_indices(ctx, count: int, gltype: int, indices) -> np.ndarray:

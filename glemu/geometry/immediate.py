@@ -103,10 +103,13 @@ class ImmediateRecorder:
         return bool(self.edge_val[-1]) if self.edge_idx else self.base_edge
 
     # -- flush ------------------------------------------------------------------------------
-    def take(self, front_material, back_material):
+    def take(self, front_material, back_material, quad_split=None):
         """Build the batch's arrays and reset.  Returns (vertices, materials or None, segments,
         material events): segments is a list of (base mode, indices, polygon edge flags or
-        None); the material events are for the caller to apply to the material state."""
+        None); the material events are for the caller to apply to the material state.
+
+        ``quad_split(positions)``, if given, is asked for each GL_QUADS run which of its quads
+        to split along the v0-v2 diagonal (see primitives.quad_indices); None: none."""
         n = len(self.verts) // 4
         vertices = np.empty((n, STRIDE), dtype=np.float32)
         if n:
@@ -124,8 +127,15 @@ class ImmediateRecorder:
         segments = []
         for mode, first, count in self.runs:
             base = P.BASE[mode]
-            idx = P.indices(mode, count) + np.int32(first)
-            edges = P.polygon_edges(mode, count)
+            along = None
+            if mode == P.GL_QUADS and quad_split is not None:
+                along = quad_split(vertices[first:first + count, POS])
+            if along is not None and along.any():
+                idx, edges = P.quad_indices(along)
+                idx = idx + np.int32(first)
+            else:
+                idx = P.indices(mode, count) + np.int32(first)
+                edges = P.polygon_edges(mode, count)
             if edges is not None and edge_flags is not None:
                 edges = edges & edge_flags[idx.reshape(-1, 3)]
             if segments and segments[-1][0] == base:

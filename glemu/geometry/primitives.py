@@ -8,8 +8,10 @@ last-vertex convention, so the provoking vertex of each output primitive is its 
   (n-1, 0), provoked by vertex 0, as the table says.
 * triangle strips: triangle i is (i, i+1, i+2) for even i and (i+1, i, i+2) for odd i (the
   winding is kept), provoked by i+2.  Fans: (0, i+1, i+2), provoked by i+2.
-* quads (v0 v1 v2 v3): (v0, v1, v3) and (v1, v2, v3), provoked by the quad's last vertex v3;
-  quad strips: quad i is (2i, 2i+1, 2i+3, 2i+2) and is provoked by vertex 2i+3 - split the same
+* quads (v0 v1 v2 v3): (v0, v1, v3) and (v1, v2, v3), provoked by the quad's last vertex v3.
+  Mesa (llvmpipe) splits smooth-shaded quads of non-indexed draws that it passes straight to
+  its rasterizer along the other diagonal, (v0, v1, v2) and (v0, v2, v3); see
+  :func:`mesa_pass_through_quads` and :func:`quad_indices`.  Quad strips: quad i is (2i, 2i+1, 2i+3, 2i+2) and is provoked by vertex 2i+3 - split the same
   way Mesa's draw module splits them, so Gouraud interpolation matches across the diagonal.
 * polygons: a fan (i, i+1, 0) ordered so that the first vertex is last and provokes, as GL
   requires for GL_POLYGON, with the polygon's winding unchanged.
@@ -98,6 +100,48 @@ def _indices(mode: int, n: int) -> np.ndarray:
         a = np.arange(1, n - 1, dtype=i32)
         return np.stack([a, a + 1, np.zeros_like(a)], axis=1).ravel()
     raise ValueError(f"not a primitive mode: {mode}")
+
+
+#: Vertices per chunk Mesa's draw module processes at once (its vertex split segment, measured:
+#: one clipped vertex sends exactly the 4096-vertex chunk it is in down the clipping pipeline).
+MESA_DRAW_CHUNK = 4096
+
+
+def mesa_pass_through_quads(inside: np.ndarray) -> np.ndarray:
+    """Which quads of a GL_QUADS run Mesa's draw module would hand to llvmpipe unclipped.
+
+    ``inside``: per vertex of the run, whether it lies inside the clip volume (and on the kept
+    side of every enabled clip plane).  Mesa tests whole chunks of ``MESA_DRAW_CHUNK``
+    vertices: one vertex outside sends its chunk through the clipping pipeline, which splits
+    quads as (v0, v1, v3), (v1, v2, v3); chunks that need no clipping go to llvmpipe's own
+    quad setup, which (for smooth shading) splits them as (v0, v1, v2), (v0, v2, v3).
+    Returns one bool per complete quad: True where the second split applies.
+    """
+    n = len(inside) - len(inside) % 4
+    if n == 0:
+        return np.zeros(0, dtype=bool)
+    chunk = np.arange(n) // MESA_DRAW_CHUNK
+    clipped = np.bincount(chunk, weights=~inside[:n], minlength=int(chunk[-1]) + 1) > 0
+    return ~clipped[chunk[::4]]
+
+
+_QUAD_013 = np.array([0, 1, 3, 1, 2, 3], dtype=np.int32)
+_QUAD_012 = np.array([0, 1, 2, 0, 2, 3], dtype=np.int32)
+_QUAD_EDGES_013 = np.array([[True, False, True], [True, True, False]], dtype=bool)
+_QUAD_EDGES_012 = np.array([[True, True, False], [False, True, True]], dtype=bool)
+
+
+def quad_indices(along_02: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Indices and polygon edge flags of GL_QUADS whose quad q is split along its v0-v2
+    diagonal where ``along_02[q]`` (else along v1-v3, as :func:`indices` splits them).
+
+    The v0-v2 split does not end a quad's triangles with v3, so it is only right where the
+    provoking vertex does not matter (smooth shading), which is where Mesa uses it."""
+    q = len(along_02)
+    base = (np.arange(q, dtype=np.int32) * 4)[:, None]
+    idx = np.where(along_02[:, None], _QUAD_012, _QUAD_013) + base
+    edges = np.where(along_02[:, None, None], _QUAD_EDGES_012, _QUAD_EDGES_013)
+    return idx.reshape(-1).astype(np.int32), edges.reshape(-1, 3)
 
 
 def polygon_edges(mode: int, n: int) -> np.ndarray | None:

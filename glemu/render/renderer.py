@@ -132,6 +132,35 @@ class Renderer:
             self._uploaded[2] = fkey
             self.uniform_uploads += 1
 
+    # -- Mesa's quad split ----------------------------------------------------------------------
+    def mesa_quad_split(self, positions: np.ndarray) -> np.ndarray | None:
+        """For a GL_QUADS run of a non-indexed draw (immediate mode, glDrawArrays) with object
+        coordinates ``positions`` (n, 4): per quad, whether Mesa splits it along v0-v2.
+
+        GL leaves the split to the implementation (section 2.6.1).  Mesa's llvmpipe splits
+        quads along v0-v2 where it rasterizes them itself: smooth shading (flat shading takes
+        its constant-interpolation path), both polygon modes GL_FILL (else its draw module's
+        unfilled stage decomposes them) and no clipping in the vertex chunk
+        (primitives.mesa_pass_through_quads).  Measured against Mesa 22.3: polygon offset,
+        two-sided lighting, culling, scissor and blending do not change the split.
+        None: the usual v1-v3 split."""
+        st = self.state
+        p = st.polygon
+        if (st.lighting.shade_model == GL_FLAT or p.mode_front != GL_FILL
+                or p.mode_back != GL_FILL):
+            return None
+        t = st.transform
+        pos = np.asarray(positions, dtype=np.float32)
+        # glm matrices list their columns: row vectors times to_list() are M · v.
+        mv = np.array(t.modelview.top.to_list(), dtype=np.float32)
+        eye = pos @ mv
+        clip = eye @ np.array(t.projection.top.to_list(), dtype=np.float32)
+        inside = np.all(np.abs(clip[:, :3]) <= clip[:, 3:4], axis=1)
+        for i, on in enumerate(t.clip_enabled):
+            if on:
+                inside &= eye @ np.asarray(t.clip_planes[i], dtype=np.float32) >= 0.0
+        return P.mesa_pass_through_quads(inside)
+
     # -- drawing -------------------------------------------------------------------------------
     def _user_cull_bits(self) -> int:
         p = self.state.polygon
