@@ -196,12 +196,15 @@ class Context:
             return DL.NAN3, DL.NAN4, DL.NAN4
         return cur.normal, cur.color, cur.texcoord
 
-    def _sync_current_from_recorder(self) -> None:
+    def _sync_current_from_recorder(self, last=None) -> None:
+        """Make the values the batch's last attribute calls left current (section 2.7);
+        ``last``: (normal, colour, texcoord, edge flag) read before the recorder was taken."""
         rec = RECORDER
         cur = self.state.current
-        n, c, t = rec.last_normal(), rec.last_color(), rec.last_tex()
+        if last is None:
+            last = rec.last_normal(), rec.last_color(), rec.last_tex(), rec.last_edge()
+        n, c, t, cur.edge_flag = last
         cur.normal, cur.texcoord = n, t
-        cur.edge_flag = rec.last_edge()
         if c != cur.color:
             cur.color = c
             self.color_changed()
@@ -228,11 +231,13 @@ class Context:
             rec.reset()
             return
         lt = self.state.lighting
+        # take() empties the recorder: read what its attribute calls leave current first.
+        last = rec.last_normal(), rec.last_color(), rec.last_tex(), rec.last_edge()
         vertices, materials, segments, mat_events = rec.take(
             lt.materials[0], lt.materials[1], quad_split=self.renderer.mesa_quad_split)
         self.renderer.draw_dynamic(vertices, materials, segments)
         self._apply_material_events(mat_events)
-        self._sync_current_from_recorder()
+        self._sync_current_from_recorder(last)
         rec.reset()
 
     def _apply_material_events(self, events) -> None:
