@@ -125,6 +125,20 @@ def test_color_set_before_begin_is_used(diff):
     diff.compare(scene).assert_close(max_pixels=0, min_drawn=500)
 
 
+def test_current_color_survives_the_flush(diff):
+    """The colour the last glColor of a block left is current after the batch is drawn (a
+    state change between blocks draws it)."""
+    def scene(gl):
+        ortho(gl)
+        _draw(gl, "GL_TRIANGLES", SHAPES["GL_TRIANGLES"][:3])
+        gl.glShadeModel(gl.GL_FLAT)  # flushes the pending batch
+        gl.glRectf(0.3, 0.3, 0.9, 0.9)  # in the current colour: COLORS[2]
+
+    c = diff.compare(scene)
+    c.assert_close(max_pixels=0, min_drawn=300)
+    assert tuple(c.actual[10, 50, :3]) == (0, 0, 255)
+
+
 def test_integer_and_vector_color_forms(diff):
     def scene(gl):
         ortho(gl)
