@@ -60,7 +60,10 @@ void main() {
     if (!front && (POLY_FACES & 2) == 0) return;
     float facing = front ? 1.0 : 0.0;
 #if POLY_OUTPUT == 1
-    for (int e = 0; e < 3; ++e) {
+    // Edges in the order Mesa's unfilled stage draws them (v2-v0, v0-v1, v1-v2): where two
+    // edges cover a pixel, the last one drawn colours it.
+    for (int k = 0; k < 3; ++k) {
+        int e = (k + 2) % 3;
         if (g_edge[e] > 0.5) {
             emit(e, 2, facing);
             emit((e + 1) % 3, 2, facing);
