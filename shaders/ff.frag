@@ -101,7 +101,11 @@ void main() {
     color.rgb = mix(u_fog_color.rgb, color.rgb, f);
 #endif
 #if ALPHA_FUNC != 0
-    float a = color.a, r = u_alpha_ref.x;
+    // Section 4.1.4: the reference value is converted to fixed point; the fragment's alpha is
+    // compared in the colour buffer's 8 bits too, rounded as the buffer write rounds it (to
+    // nearest even), as Mesa's llvmpipe compares them.
+    float a = roundEven(clamp(color.a, 0.0, 1.0) * 255.0);
+    float r = roundEven(u_alpha_ref.x * 255.0);
 #if ALPHA_FUNC == 1
     discard;
 #elif ALPHA_FUNC == 2
