@@ -11,8 +11,10 @@ last-vertex convention, so the provoking vertex of each output primitive is its 
 * quads (v0 v1 v2 v3): (v0, v1, v3) and (v1, v2, v3), provoked by the quad's last vertex v3.
   Mesa (llvmpipe) splits smooth-shaded quads of non-indexed draws that it passes straight to
   its rasterizer along the other diagonal, (v0, v1, v2) and (v0, v2, v3); see
-  :func:`mesa_pass_through_quads` and :func:`quad_indices`.  Quad strips: quad i is (2i, 2i+1, 2i+3, 2i+2) and is provoked by vertex 2i+3 - split the same
-  way Mesa's draw module splits them, so Gouraud interpolation matches across the diagonal.
+  :func:`mesa_pass_through_quads` and :func:`quad_indices`.
+* quad strips: quad i is (2i, 2i+1, 2i+3, 2i+2) and is provoked by vertex 2i+3, drawn as
+  (2i, 2i+1, 2i+3) then (2i+2, 2i, 2i+3): Mesa's diagonal and triangle order (the order decides
+  which colour wins where the quads of a folded strip overlap).
 * polygons: a fan (i, i+1, 0) ordered so that the first vertex is last and provokes, as GL
   requires for GL_POLYGON, with the polygon's winding unchanged.
 
@@ -93,7 +95,7 @@ def _indices(mode: int, n: int) -> np.ndarray:
         if n < 4:
             return np.empty(0, i32)
         q = np.arange((n - 2) // 2, dtype=i32) * 2
-        return np.stack([q + 2, q, q + 3, q, q + 1, q + 3], axis=1).ravel()
+        return np.stack([q, q + 1, q + 3, q + 2, q, q + 3], axis=1).ravel()
     if mode == GL_POLYGON:
         if n < 3:
             return np.empty(0, i32)
@@ -129,6 +131,7 @@ _QUAD_013 = np.array([0, 1, 3, 1, 2, 3], dtype=np.int32)
 _QUAD_012 = np.array([0, 1, 2, 0, 2, 3], dtype=np.int32)
 _QUAD_EDGES_013 = np.array([[True, False, True], [True, True, False]], dtype=bool)
 _QUAD_EDGES_012 = np.array([[True, True, False], [False, True, True]], dtype=bool)
+_QUAD_STRIP_EDGES = np.array([[True, True, False], [True, False, True]], dtype=bool)
 
 
 def quad_indices(along_02: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -159,7 +162,7 @@ def polygon_edges(mode: int, n: int) -> np.ndarray | None:
         return np.ones((t, 3), dtype=bool)
     if mode in (GL_QUADS, GL_QUAD_STRIP):
         t = len(indices(mode, n)) // 3
-        pattern = np.array([[True, False, True], [True, True, False]], dtype=bool)
+        pattern = _QUAD_EDGES_013 if mode == GL_QUADS else _QUAD_STRIP_EDGES
         return np.tile(pattern, (t // 2, 1))
     # polygon: triangle (i, i+1, 0): edge i->i+1 is real; i+1 -> 0 only for the last triangle;
     # 0 -> i only for the first.
