@@ -11,7 +11,7 @@ from glemu import _enums as E
 from glemu.commands import draw as D
 from glemu.commands.errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
 from glemu.context import RECORDER
-from glemu.geometry.client_arrays import ClientArrays, as_raw, gl_type_of
+from glemu.geometry.client_arrays import ClientArrays, as_raw, buffer_offset, gl_type_of
 from glemu.GL import _immediate as IM
 from glemu.GL._immediate import _ctx
 
@@ -61,8 +61,9 @@ def _pointer(name, which, size, gltype, stride, pointer):
     ptr = getattr(ca, which)
     ptr.size, ptr.type, ptr.stride = int(size), int(gltype), int(stride)
     ptr.buffer = ca.array_buffer
-    if ca.array_buffer and (pointer is None or isinstance(pointer, (int, np.integer))):
-        ptr.data, ptr.raw, ptr.offset = None, ca.buffers.get(ca.array_buffer), int(pointer or 0)
+    offset = buffer_offset(pointer) if ca.array_buffer else None
+    if offset is not None:
+        ptr.data, ptr.raw, ptr.offset = None, ca.buffers.get(ca.array_buffer), offset
     else:
         ptr.data, ptr.raw = as_raw(pointer, int(gltype), int(size))
         ptr.offset = 0

@@ -1,12 +1,15 @@
 """glDrawArrays, glDrawElements, glArrayElement (GL 2.1 specification, section 2.8)."""
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 
 from glemu import _enums as E
 from glemu.commands.errors import invalid_enum, invalid_operation, invalid_value
 from glemu.geometry import display_lists as DL
 from glemu.geometry import primitives as P
+from glemu.geometry.client_arrays import buffer_offset
 
 _INDEX_TYPES = {int(E.GL_UNSIGNED_BYTE): np.uint8, int(E.GL_UNSIGNED_SHORT): np.uint16,
                 int(E.GL_UNSIGNED_INT): np.uint32}
@@ -66,12 +69,12 @@ def element_indices(ctx, count: int, gltype: int, indices) -> np.ndarray:
         raise invalid_enum(f"index type 0x{t:X}")
     dt = _INDEX_TYPES[t]
     ca = ctx.client
-    if indices is None or isinstance(indices, (int, np.integer)):
-        if not ca.element_buffer:
-            raise invalid_operation("glDrawElements with an offset and no element buffer bound")
+    off = buffer_offset(indices) if ca.element_buffer else None
+    if off is not None:
         buf = ca.buffers.get(ca.element_buffer)
-        off = int(indices or 0)
         return np.frombuffer(buf, dtype=dt, count=count, offset=off).astype(np.int64)
+    if indices is None or isinstance(indices, ctypes.c_void_p):
+        raise invalid_operation("glDrawElements with an offset and no element buffer bound")
     arr = np.asarray(indices)
     if isinstance(indices, (bytes, bytearray)):
         arr = np.frombuffer(indices, dtype=dt)

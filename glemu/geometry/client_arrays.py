@@ -6,6 +6,7 @@ data drawn, as in GL.  Integer colours and normals are normalized as Table 2.9 s
 """
 from __future__ import annotations
 
+import ctypes
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -107,6 +108,18 @@ class ClientArrays:
         if not self.edge.enabled:
             return None
         return self.edge.fetch(first, count, False).reshape(-1) != 0
+
+
+def buffer_offset(pointer):
+    """A byte offset into the bound buffer object, as PyOpenGL programs pass one (None, an int
+    or a ctypes.c_void_p); None when ``pointer`` is client data."""
+    if pointer is None:
+        return 0
+    if isinstance(pointer, (int, np.integer)) and not isinstance(pointer, bool):
+        return int(pointer)
+    if isinstance(pointer, ctypes.c_void_p):
+        return int(pointer.value or 0)
+    return None
 
 
 def as_raw(data, gltype: int, size: int) -> tuple[Any, np.ndarray]:
