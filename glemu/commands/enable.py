@@ -136,10 +136,17 @@ def disable(ctx, cap: int) -> None:
     set_capability(ctx, cap, False, "glDisable")
 
 
+_CLIENT_ARRAYS = {int(E.GL_VERTEX_ARRAY), int(E.GL_NORMAL_ARRAY), int(E.GL_COLOR_ARRAY),
+                  int(E.GL_TEXTURE_COORD_ARRAY), int(E.GL_EDGE_FLAG_ARRAY)}
+
+
 def is_enabled(ctx, cap: int) -> bool:
+    """glIsEnabled: the server capabilities and the client arrays (section 6.1.1)."""
     entry = CAPABILITIES.get(int(cap))
     if entry is None:
         if int(cap) in NOT_EMULATED:
             return False
+        if int(cap) in _CLIENT_ARRAYS:
+            return ctx.client is not None and ctx.client.by_cap(int(cap)).enabled
         raise invalid_enum(f"capability 0x{int(cap):X}")
     return entry[0](ctx.state)
