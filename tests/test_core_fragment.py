@@ -373,3 +373,31 @@ def test_clear_values_and_partial_clears(diff):
         gl.glClear(gl.GL_COLOR_BUFFER_BIT)
 
     diff.compare(scene).assert_close(max_pixels=0, min_drawn=1200)
+
+
+@pytest.mark.parametrize("mode,shade", [("GL_FILL", "GL_SMOOTH"), ("GL_FILL", "GL_FLAT"),
+                                        ("GL_LINE", "GL_SMOOTH"), ("GL_LINE", "GL_FLAT"),
+                                        ("GL_POINT", "GL_FLAT")])
+def test_folded_quad_strip(diff, mode, shade):
+    """A quad strip folding over itself: which of its triangles is drawn last decides the
+    colour where they overlap, and the outlines skip the quads' diagonals.
+
+    Known difference, not tested: in GL_POINT mode with smooth shading two overlapping points
+    of one quad can differ - Mesa's unfilled stage takes a quad strip's two triangles in the
+    other order ((2i+2, 2i, 2i+3) first) than its filled paths, which glemu follows."""
+    import math
+
+    def scene(gl):
+        ortho(gl)
+        gl.glShadeModel(getattr(gl, shade))
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, getattr(gl, mode))
+        gl.glPointSize(2.0)
+        gl.glBegin(gl.GL_QUAD_STRIP)
+        for k in range(10):
+            a = 0.3 + 0.8 * k
+            r = 0.03 if k % 2 == 0 else 0.85
+            gl.glColor3f(k % 3 / 2.0, (k * 0.37) % 1.0, 1.0 - k / 9.0)
+            gl.glVertex2f(r * math.cos(a) + 0.013, r * math.sin(a) + 0.021)
+        gl.glEnd()
+
+    diff.compare(scene).assert_close(max_pixels=0, min_drawn=15)
