@@ -171,7 +171,7 @@ class Context:
         """Run state command ``fn(ctx, *args)`` for GL function ``name``.
 
         Between glBegin and glEnd it is GL_INVALID_OPERATION; while a display list is being
-        compiled it is recorded (and, for GL_COMPILE_AND_EXECUTE, run when the list ends);
+        compiled it is recorded (and, for GL_COMPILE_AND_EXECUTE, run at once as well);
         otherwise the pending immediate-mode batch is drawn first, then ``fn`` runs.
         Commands with ``compiled=False`` (queries, client state) always run at once.
         """
@@ -181,7 +181,8 @@ class Context:
         if compiled and self.compiling is not None:
             self.close_list_chunk()
             self.compiling.command(fn, name, args)
-            return None
+            if not self.compiling.executes:
+                return None
         if RECORDER.open:
             self.flush()
         try:
@@ -226,6 +227,11 @@ class Context:
         if self.compiling is not None:
             self.close_list_chunk()
             return
+        self._draw_batch()
+
+    def _draw_batch(self) -> None:
+        """Draw what the recorder holds as immediate mode, then empty it."""
+        rec = RECORDER
         if not rec.runs and not rec.material_events:
             self._sync_current_from_recorder()
             rec.reset()
@@ -257,6 +263,8 @@ class Context:
         builder = self.compiling
         if builder is None or not rec.open:
             return
+        # GL_COMPILE_AND_EXECUTE: the chunk is also drawn now, exactly as immediate mode.
+        executed = rec.snapshot() if builder.executes else None
         n_, c_, t_ = rec.last_normal(), rec.last_color(), rec.last_tex()
         has_geometry = bool(rec.runs)
         if has_geometry:
@@ -274,6 +282,12 @@ class Context:
         if current:
             builder.items.append(("current", current))
         rec.reset()
+        if executed is not None:
+            rec.restore(executed)
+            cur = self.state.current
+            rec.base_normal, rec.base_color, rec.base_tex = cur.normal, cur.color, cur.texcoord
+            rec.base_edge = cur.edge_flag
+            self._draw_batch()
         rec.open = True
         rec.base_normal, rec.base_color, rec.base_tex = DL.NAN3, DL.NAN4, DL.NAN4
 

@@ -37,11 +37,16 @@ def _current_or_nan(ctx):
     return c.normal, c.color, c.texcoord
 
 
-def _emit(ctx, vertices: np.ndarray, segments: list) -> None:
+def _emit(ctx, vertices: np.ndarray, segments: list, now_segments: list | None = None) -> None:
+    """Draw, or add to the list being compiled (and, for GL_COMPILE_AND_EXECUTE, draw as well:
+    ``now_segments``, with the current values where the list inherits them)."""
     if ctx.compiling is not None:
         ctx.compiling.items.append(("geometry", ctx._make_geometry(vertices, None, segments)))
-    else:
-        ctx.renderer.draw_dynamic(vertices, None, segments)
+        if not ctx.compiling.executes:
+            return
+        c = ctx.state.current
+        vertices = DL.fill_rows(vertices, c.normal, c.color, c.texcoord)
+    ctx.renderer.draw_dynamic(vertices, None, now_segments or segments)
 
 
 def draw_arrays(ctx, mode: int, first: int, count: int) -> None:
@@ -56,11 +61,14 @@ def draw_arrays(ctx, mode: int, first: int, count: int) -> None:
     ctx.close_list_chunk()
     n, c, t = _current_or_nan(ctx)
     vertices = ca.gather(first, count, n, c, t)
-    along = None
-    if m == P.GL_QUADS and ctx.compiling is None:
-        # Mesa compiles arrays into display lists as indexed draws, which keep the usual split.
-        along = ctx.renderer.mesa_quad_split(vertices[:, 0:4])
-    _emit(ctx, vertices, _segments(m, count, ca.edge_flags(first, count), along_02=along))
+    flags = ca.edge_flags(first, count)
+    segments = _segments(m, count, flags)
+    now = None
+    if m == P.GL_QUADS and (ctx.compiling is None or ctx.compiling.executes):
+        # Drawn now: Mesa's quad split of non-indexed draws.  (Mesa compiles arrays into
+        # display lists as indexed draws, which keep the usual split.)
+        now = _segments(m, count, flags, along_02=ctx.renderer.mesa_quad_split(vertices[:, :4]))
+    _emit(ctx, vertices, segments, now)
 
 
 def element_indices(ctx, count: int, gltype: int, indices) -> np.ndarray:

@@ -57,8 +57,6 @@ def end_list(ctx) -> None:
     if old is not None:
         old.release()
     ctx.lists[builder.name] = DL.DisplayList(builder.items)
-    if builder.mode == int(E.GL_COMPILE_AND_EXECUTE):
-        ctx.execute_list(builder.name)
 
 
 def call_list(ctx, name: int) -> None:

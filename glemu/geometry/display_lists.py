@@ -21,6 +21,7 @@ from glemu.geometry.vertices import COL, MATERIAL_STRIDE, NRM, TEX
 NAN3 = (float("nan"),) * 3
 NAN4 = (float("nan"),) * 4
 MAX_LIST_NESTING = 64
+GL_COMPILE_AND_EXECUTE = 0x1301
 
 
 @dataclass
@@ -67,6 +68,19 @@ def fill_inherited(item: GeometryItem, current: dict[str, tuple]) -> np.ndarray 
     return v
 
 
+def fill_rows(vertices: np.ndarray, normal, color, texcoord) -> np.ndarray:
+    """``vertices`` with the NaN (inherited) normals, colours and texture coordinates
+    replaced by the values given."""
+    inherit = inherited_rows(vertices)
+    if not inherit:
+        return vertices
+    v = vertices.copy()
+    current = {"normal": normal, "color": color, "texcoord": texcoord}
+    for name, mask in inherit.items():
+        v[mask, {"normal": NRM, "color": COL, "texcoord": TEX}[name]] = current[name]
+    return v
+
+
 def fill_materials(item: GeometryItem, front, back) -> np.ndarray:
     m = item.material_template.copy()
     cur = np.empty(MATERIAL_STRIDE, np.float32)
@@ -89,6 +103,11 @@ class ListBuilder:
     name: int
     mode: int
     items: list = field(default_factory=list)
+
+    @property
+    def executes(self) -> bool:
+        """GL_COMPILE_AND_EXECUTE: each command also runs as it is compiled."""
+        return self.mode == GL_COMPILE_AND_EXECUTE
 
     def command(self, fn: Callable, name: str, args: tuple) -> None:
         self.items.append(("command", (fn, name, args)))

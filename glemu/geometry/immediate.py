@@ -172,6 +172,24 @@ class ImmediateRecorder:
         out[pos:] = cur
         return out
 
+    _LISTS = ("verts", "normal_idx", "normal_val", "color_idx", "color_val", "tex_idx",
+              "tex_val", "edge_idx", "edge_val", "material_events")
+
+    def snapshot(self) -> dict:
+        """A copy of the pending batch, for :meth:`restore` (the lists are copied; the list
+        objects themselves stay, since the GL entry points hold their bound methods)."""
+        snap = {name: list(getattr(self, name)) for name in self._LISTS}
+        snap["runs"] = [list(r) for r in self.runs]
+        for name in ("open", "base_normal", "base_color", "base_tex", "base_edge"):
+            snap[name] = getattr(self, name)
+        return snap
+
+    def restore(self, snap: dict) -> None:
+        for name in self._LISTS + ("runs",):
+            getattr(self, name)[:] = snap[name]
+        for name in ("open", "base_normal", "base_color", "base_tex", "base_edge"):
+            setattr(self, name, snap[name])
+
     def reset(self) -> None:
         self.open = False
         self.active = False
