@@ -76,7 +76,8 @@ def call_lists(ctx, n: int, gltype: int, lists) -> None:
         else:
             names = np.asarray(lists).reshape(-1)[:n]
         for v in names.tolist():
-            ctx.execute_list(base + int(v))
+            # names are GLuint: the sum wraps (a GL_UNSIGNED_INT 0xFFFFFFFF is base - 1)
+            ctx.execute_list((base + int(v)) & 0xFFFFFFFF)
     elif t in (int(E.GL_2_BYTES), int(E.GL_3_BYTES), int(E.GL_4_BYTES)):
         k = t - int(E.GL_2_BYTES) + 2
         data = bytes(lists)
@@ -84,7 +85,7 @@ def call_lists(ctx, n: int, gltype: int, lists) -> None:
             v = 0
             for b in data[i * k:(i + 1) * k]:
                 v = v * 256 + b
-            ctx.execute_list(base + v)
+            ctx.execute_list((base + v) & 0xFFFFFFFF)
     else:
         raise invalid_enum("glCallLists type")
 
