@@ -196,8 +196,8 @@ def glGenBuffers(n):
     ca = _client(ctx)
     names = []
     for _ in range(int(n)):
+        # Only reserved: the buffer object exists once the name is bound (section 2.9).
         names.append(ca.next_buffer)
-        ca.buffers[ca.next_buffer] = np.zeros(0, np.uint8)
         ca.next_buffer += 1
     return np.uint32(names[0]) if n == 1 else np.array(names, dtype=np.uint32)
 
@@ -283,7 +283,8 @@ def glDeleteBuffers(n, buffers=None):
 
 
 def glIsBuffer(buffer):
-    return int(buffer) in _client(_ctx()).buffers
+    """1 or 0, an int as PyOpenGL returns GLboolean results."""
+    return int(int(buffer) in _client(_ctx()).buffers)
 
 
 _ = (RECORDER, gl_type_of)

@@ -47,4 +47,6 @@ def glDeleteLists(list, range):
 
 
 def glIsList(list):
-    return _ctx().call("glIsList", LS.is_list, int(list), compiled=False)
+    """1 or 0, an int as PyOpenGL returns GLboolean results."""
+    r = _ctx().call("glIsList", LS.is_list, int(list), compiled=False)
+    return None if r is None else int(bool(r))
