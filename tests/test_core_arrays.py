@@ -455,6 +455,7 @@ def test_client_array_queries(diff):
                   "GL_ARRAY_BUFFER_BINDING", "GL_VERTEX_ARRAY"):
             out.append(gl.glGetIntegerv(getattr(gl, p)))
         buf = gl.glGenBuffers(1)
+        out.append(bool(gl.glIsBuffer(buf)))  # a name only, until it is bound
         gl.glBindBuffer(gl.GL_ARRAY_BUFFER, buf)
         out.append(int(gl.glGetIntegerv(gl.GL_ARRAY_BUFFER_BINDING)) == int(buf))
         out.append(bool(gl.glIsBuffer(buf)))
@@ -467,3 +468,4 @@ def test_client_array_queries(diff):
     expected, actual = mesa_query(diff, query), glemu_query(diff, query)
     assert [int(v) for v in actual] == [int(v) for v in expected]
     assert [type(v) for v in actual[:14]] == [type(v) for v in expected[:14]]
+    assert actual[-4:] == [False, True, True, False]
