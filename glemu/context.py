@@ -78,6 +78,8 @@ class Context:
         self.client = None  # glemu.geometry.client_arrays.ClientArrays, set by the API layer
         self.attrib_stack: list = []
         self.client_attrib_stack: list = []
+        #: glPixelStore values that differ from the defaults (section 3.6.1), by pname
+        self.pixel_store: dict[int, int] = {}
         self.frames = 0
         self._released = False
         self.framebuffer.bind()
@@ -138,6 +140,7 @@ class Context:
         self.compiling = None
         self.attrib_stack.clear()
         self.client_attrib_stack.clear()
+        self.pixel_store.clear()
         self.error = GL_NO_ERROR
 
     def __enter__(self) -> "Context":

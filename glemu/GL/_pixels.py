@@ -31,8 +31,13 @@ def glPixelStorei(pname, param):
         from glemu.error import NotEmulatedError
 
         raise NotEmulatedError(f"glPixelStorei({_PIXEL_STORE[p]}, {v})")
-    ctx.pixel_store = getattr(ctx, "pixel_store", {})
     ctx.pixel_store[p] = v
+
+
+def pixel_store_value(ctx, pname: int) -> int:
+    """The current value of a glPixelStore parameter: 4 for the alignments, else 0."""
+    p = int(pname)
+    return ctx.pixel_store.get(p, 4 if p in _ALIGNMENTS else 0)
 
 
 glPixelStoref = glPixelStorei

@@ -171,6 +171,11 @@ def _getters() -> dict[int, Callable]:
                  "GL_TEXTURE_COMPRESSION_HINT", "GL_PHONG_HINT_WIN"):
         code = int(getattr(E, name))
         g[code] = lambda c, code=code: (c.state.hints.values.get(code, int(E.GL_DONT_CARE)),)
+    # pixel storage (section 3.6.1)
+    from glemu.GL._pixels import _PIXEL_STORE, pixel_store_value
+
+    for code in _PIXEL_STORE:
+        g[code] = lambda c, code=code: (pixel_store_value(c, code),)
     # client arrays
     g.update(_client_getters())
     return g
