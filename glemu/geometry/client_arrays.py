@@ -141,8 +141,11 @@ def gl_type_of(arr) -> int:
     return _NP_TO_GL.get(np.asarray(arr).dtype, int(E.GL_FLOAT))
 
 
+_INITIAL = ClientArrays()  # answers queries before a program touched any array state
+
+
 def _q(attr: str, field_: str):
-    return lambda c: (getattr(getattr(c.client, attr), field_),)
+    return lambda c: (getattr(getattr(c.client or _INITIAL, attr), field_),)
 
 
 ARRAY_QUERIES = {}
@@ -154,5 +157,6 @@ for _attr, _prefix in (("vertex", "GL_VERTEX_ARRAY"), ("normal", "GL_NORMAL_ARRA
         if hasattr(E, _name):
             ARRAY_QUERIES[int(getattr(E, _name))] = _q(_attr, _field)
     ARRAY_QUERIES[int(getattr(E, _prefix))] = _q(_attr, "enabled")
-ARRAY_QUERIES[int(E.GL_ARRAY_BUFFER_BINDING)] = lambda c: (c.client.array_buffer,)
-ARRAY_QUERIES[int(E.GL_ELEMENT_ARRAY_BUFFER_BINDING)] = lambda c: (c.client.element_buffer,)
+ARRAY_QUERIES[int(E.GL_ARRAY_BUFFER_BINDING)] = lambda c: ((c.client or _INITIAL).array_buffer,)
+ARRAY_QUERIES[int(E.GL_ELEMENT_ARRAY_BUFFER_BINDING)] = lambda c: (
+    (c.client or _INITIAL).element_buffer,)
