@@ -2,6 +2,8 @@
 single values; bytes for strings)."""
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from glemu import _enums as E
@@ -46,8 +48,13 @@ def glGetIntegerv(pname):
         # Section 6.1.2: colours and normals map linearly to the full integer range.
         values = [int(round(float(v) * 2147483647.0)) for v in values]
     else:
-        values = [int(round(float(v))) for v in values]
+        values = [_iround(float(v)) for v in values]
     return _shape(pname, values, np.int32)
+
+
+def _iround(v: float) -> int:
+    """Nearest integer, halves away from zero (as Mesa rounds glGetIntegerv values)."""
+    return int(math.floor(v + 0.5)) if v >= 0.0 else -int(math.floor(0.5 - v))
 
 
 def glGetBooleanv(pname):
@@ -134,8 +141,26 @@ def _read_pixels(ctx, x, y, w, h, fmt, gltype):
     if f == int(E.GL_STENCIL_INDEX) and not fb.stencil:
         raise GLErrorCode(GL_INVALID_OPERATION, "no stencil buffer")
     if f in (int(E.GL_LUMINANCE), int(E.GL_LUMINANCE_ALPHA)):
-        raise GLErrorCode(GL_INVALID_OPERATION, "luminance reads are not supported by glemu")
+        return _read_luminance(fb, int(x), int(y), int(w), int(h), f, t)
     return fb.read(int(x), int(y), int(w), int(h), f, t, _READ_TYPES[t], _READ_FORMATS[f])
+
+
+def _read_luminance(fb, x, y, w, h, f, t):
+    """Section 4.3.2: L = R + G + B, clamped to [0, 1] (and A), converted to the type as the
+    driver converts colours (float, or unsigned normalized; other types are not emulated)."""
+    rgba = fb.read(x, y, w, h, int(E.GL_RGBA), int(E.GL_UNSIGNED_BYTE), np.uint8, 4)
+    lum = np.minimum(rgba[..., :3].astype(np.int32).sum(axis=2), 255)
+    parts = [lum] if f == int(E.GL_LUMINANCE) else [lum, rgba[..., 3].astype(np.int32)]
+    out = np.stack(parts, axis=2)
+    dt = np.dtype(_READ_TYPES[t])
+    if dt.kind == "f":
+        return (out / 255.0).astype(dt)
+    if dt.kind == "u":
+        # an 8-bit value v is v / 255; unsigned n-bit normalized: v * (2^n - 1) / 255 exactly
+        return (out.astype(np.uint64) * np.iinfo(dt).max // 255).astype(dt)
+    from glemu.error import NotEmulatedError
+
+    raise NotEmulatedError("glReadPixels", "GL_LUMINANCE reads into signed integer types")
 
 
 def glReadPixels(x, y, width, height, format, type, array=None):
@@ -146,6 +171,11 @@ def glReadPixels(x, y, width, height, format, type, array=None):
                     compiled=False)
     if data is None:
         return None
+    if array is None:
+        # PyOpenGL packs its result tightly, setting these pixel-store modes to do so.
+        for pname, value in ((E.GL_PACK_SKIP_IMAGES, 0), (E.GL_PACK_IMAGE_HEIGHT, 0),
+                             (E.GL_PACK_ALIGNMENT, 1)):
+            ctx.pixel_store[int(pname)] = value
     if int(type) == int(E.GL_UNSIGNED_BYTE) and array is None:
         return data.tobytes()
     # PyOpenGL returns non-byte reads shaped (width, height[, components]): the raw buffer
@@ -159,22 +189,20 @@ def glReadPixels(x, y, width, height, format, type, array=None):
     return out
 
 
-glReadPixelsub = None  # set below
+def _typed_read(suffix: str, gltype):
+    def read(x, y, width, height, format, array=None):
+        return glReadPixels(x, y, width, height, format, gltype, array)
+
+    read.__name__ = f"glReadPixels{suffix}"
+    read.__doc__ = f"PyOpenGL's glReadPixels{suffix}: glReadPixels with type {gltype!r}."
+    return read
 
 
-def _readub(x, y, w, h, fmt):
-    ctx = _ctx()
-    data = ctx.call("glReadPixels", _read_pixels, x, y, w, h, fmt, E.GL_UNSIGNED_BYTE,
-                    compiled=False)
-    if data is None:
-        return None
-    comps = data.shape[2]
-    return data.reshape(int(w), int(h), comps) if comps > 1 else data.reshape(int(w), int(h))
-
-
-def _readf(x, y, w, h, fmt):
-    return glReadPixels(x, y, w, h, fmt, E.GL_FLOAT)
-
-
-glReadPixelsub = _readub
-glReadPixelsf = _readf
+glReadPixelsub = _typed_read("ub", E.GL_UNSIGNED_BYTE)
+glReadPixelsb = _typed_read("b", E.GL_BYTE)
+glReadPixelsus = _typed_read("us", E.GL_UNSIGNED_SHORT)
+glReadPixelss = _typed_read("s", E.GL_SHORT)
+glReadPixelsui = _typed_read("ui", E.GL_UNSIGNED_INT)
+glReadPixelsi = _typed_read("i", E.GL_INT)
+glReadPixelsf = _typed_read("f", E.GL_FLOAT)
+glReadPixelsd = _typed_read("d", E.GL_DOUBLE)  # GL_INVALID_ENUM, as on Mesa
