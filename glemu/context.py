@@ -70,6 +70,10 @@ class Context:
         self.renderer = Renderer(self.mgl, self.raw, self.state)
         self.renderer.texture_lookup = self.textures_get
         self.error = GL_NO_ERROR
+        #: Between a glBegin and its glEnd as PyOpenGL's error checker sees it (set by every
+        #: glBegin, even one that fails): errors are then raised by glEnd.
+        self.in_begin = False
+        self.error_detail = ""
         self.lists: dict[int, DL.DisplayList] = {}
         self.compiling: DL.ListBuilder | None = None
         self.list_depth = 0
@@ -142,6 +146,7 @@ class Context:
         self.client_attrib_stack.clear()
         self.pixel_store.clear()
         self.error = GL_NO_ERROR
+        self.in_begin = False
 
     def __enter__(self) -> "Context":
         return self.make_current()
@@ -159,11 +164,24 @@ class Context:
 
         PyOpenGL's error check reads (and so clears) the flag after each call; glemu does the
         same when it raises, and keeps the first error for glGetError when checking is off.
+        Between glBegin and glEnd PyOpenGL does not check (glGetError is illegal there): the
+        error is recorded and glEnd raises it (:meth:`raise_pending`).
         """
-        if config.ERROR_CHECKING:
+        if config.ERROR_CHECKING and not self.in_begin:
+            if self.error != GL_NO_ERROR:  # an earlier error is still recorded: it is first
+                return self.raise_pending(func, args)
             raise GLError(code, result=detail or None, baseOperation=func, pyArgs=args)
         if self.error == GL_NO_ERROR:
             self.error = code
+            self.error_detail = detail
+
+    def raise_pending(self, func: str, args: tuple = ()) -> None:
+        """With error checking on, raise the recorded error (clearing it) as PyOpenGL's check
+        after ``func`` would."""
+        if config.ERROR_CHECKING and self.error != GL_NO_ERROR:
+            code = self.take_error()
+            raise GLError(code, result=self.error_detail or None,
+                          baseOperation=func, pyArgs=args)
 
     def take_error(self) -> int:
         code, self.error = self.error, GL_NO_ERROR

@@ -37,6 +37,7 @@ def _ctx():
 # -- glBegin / glEnd -------------------------------------------------------------------------
 def glBegin(mode):
     ctx = _ctx()
+    ctx.in_begin = True  # as PyOpenGL: errors from here to glEnd are raised by glEnd
     if _rec.active:
         return ctx.set_error(GL_INVALID_OPERATION, "glBegin", (mode,), "glBegin inside glBegin")
     m = int(mode)
@@ -48,9 +49,11 @@ def glBegin(mode):
 
 def glEnd():
     ctx = _ctx()
+    ctx.in_begin = False
     if not _rec.active:
         return ctx.set_error(GL_INVALID_OPERATION, "glEnd", (), "glEnd without glBegin")
     _rec.end()
+    ctx.raise_pending("glEnd")
 
 
 # -- vertices ----------------------------------------------------------------------------------
