@@ -75,9 +75,13 @@ def glIsEnabled(cap):
 
 
 def glGetError():
+    """The recorded error, cleared (section 2.5).  Between glBegin and glEnd it is itself
+    GL_INVALID_OPERATION and returns 0, as on Mesa."""
     ctx = _ctx()
     if RECORDER.active:
-        return GL_INVALID_OPERATION
+        if ctx.error == 0:
+            ctx.error = GL_INVALID_OPERATION
+        return 0
     return ctx.take_error()
 
 
