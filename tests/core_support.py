@@ -35,6 +35,16 @@ def _first_error(gl, fn, error_class) -> int:
     return int(gl.glGetError())
 
 
+def fresh_mesa_error(ref, fn) -> int:
+    """The error ``fn(OpenGL.GL)`` produces on the Mesa context ``ref`` with nothing pushed
+    (for attribute-stack underflows; ``ref`` should be a throw-away context)."""
+    ref.make_current()
+    try:
+        return _first_error(PGL, fn, OpenGL.error.GLError)
+    finally:
+        PGL.glGetError()
+
+
 def mesa_error(diff, fn) -> int:
     """The error ``fn(OpenGL.GL)`` produces on Mesa, with state saved and restored around it."""
     ref = diff.mesa
@@ -89,9 +99,14 @@ def mesa_query(diff, fn):
         assert PGL.glGetError() == 0
 
 
-def glemu_query(diff, fn):
+def glemu_query(diff, fn, checking: bool = True):
+    """``fn(glemu.GL)`` on a freshly reset glemu context (``checking``: the value of
+    glemu.config.ERROR_CHECKING meanwhile)."""
     diff.glemu.reset()
+    old = glemu.config.ERROR_CHECKING
+    glemu.config.ERROR_CHECKING = checking
     try:
         return fn(diff.egl)
     finally:
+        glemu.config.ERROR_CHECKING = old
         diff.glemu.reset()

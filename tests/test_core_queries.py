@@ -43,6 +43,8 @@ def _setup(gl):
     gl.glShadeModel(gl.GL_FLAT)
     gl.glStencilFunc(gl.GL_EQUAL, 3, 0x0F)
     gl.glListBase(7)
+    gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 8)  # (the reference context's own value varies)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 2)
 
 
 def _cleanup(gl):
@@ -220,14 +222,14 @@ def test_typed_read_pixels(diff, form):
 def test_read_pixels_sets_pack_alignment_like_pyopengl(diff):
     """PyOpenGL's glReadPixels sets GL_PACK_ALIGNMENT to 1 for its tightly packed result."""
     def query(gl):
-        before = int(gl.glGetIntegerv(gl.GL_PACK_ALIGNMENT))
         gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 4)
+        before = int(gl.glGetIntegerv(gl.GL_PACK_ALIGNMENT))
         data = gl.glReadPixels(0, 0, 5, 3, gl.GL_RGB, gl.GL_UNSIGNED_BYTE)
         return before, len(data), int(gl.glGetIntegerv(gl.GL_PACK_ALIGNMENT))
 
     e, a = mesa_query(diff, query), glemu_query(diff, query)
-    assert a[1:] == e[1:] == (45, 1)
-    assert a[0] == 4  # glemu's initial value; the Mesa reference has read pixels already
+    assert a == e == (4, 45, 1)
+    assert glemu_query(diff, lambda gl: int(gl.glGetIntegerv(gl.GL_PACK_ALIGNMENT))) == 4
 
 
 def test_get_string(diff):
