@@ -346,4 +346,9 @@ def test_not_emulated_function_raises_naming_it(diff):
     with pytest.raises(NotEmulatedError, match="GL_LINE_STIPPLE"):
         G.glEnable(G.GL_LINE_STIPPLE)
     assert G.glGetError() == 0
+    # legal GL, but not emulated: a list spliced into an open glBegin/glEnd
+    G.glBegin(G.GL_TRIANGLES)
+    with pytest.raises(NotEmulatedError, match=r"glCallList .*\(between glBegin and glEnd\)"):
+        G.glCallList(1)
+    G.glEnd()
     _ = glemu.config

@@ -2,6 +2,8 @@
 from __future__ import annotations
 
 from glemu.commands import lists as LS
+from glemu.context import RECORDER
+from glemu.error import NotEmulatedError
 from glemu.GL._immediate import _ctx
 
 
@@ -17,12 +19,22 @@ def glEndList():
     return _ctx().call("glEndList", LS.end_list, compiled=False)
 
 
+def _not_inside_begin(name):
+    """Section 2.6.3 allows glCallList(s) between glBegin and glEnd, for lists of vertex
+    commands; glemu compiles a list's geometry into whole primitives, so it cannot splice a
+    list into an open one."""
+    if RECORDER.active:
+        raise NotEmulatedError(name, "between glBegin and glEnd")
+
+
 def glCallList(list):
+    _not_inside_begin("glCallList")
     return _ctx().call("glCallList", LS.call_list, int(list))
 
 
 def glCallLists(*args):
     """glCallLists(n, type, lists) or PyOpenGL's glCallLists(lists)."""
+    _not_inside_begin("glCallLists")
     if len(args) == 1:
         lists = args[0]
         if isinstance(lists, (bytes, bytearray, str)):
