@@ -51,6 +51,7 @@ def mesa_error(diff, fn) -> int:
     ref.make_current()
     PGL.glPushAttrib(PGL.GL_ALL_ATTRIB_BITS)
     PGL.glPushClientAttrib(PGL.GL_CLIENT_ALL_ATTRIB_BITS)
+    _initial_current_values()
     try:
         return _first_error(PGL, fn, OpenGL.error.GLError)
     finally:
@@ -79,13 +80,23 @@ def error_codes(diff, fn) -> tuple[int, int, int]:
     return mesa_error(diff, fn), glemu_error(diff, fn, True), glemu_error(diff, fn, False)
 
 
+def _initial_current_values() -> None:
+    PGL.glColor4f(1.0, 1.0, 1.0, 1.0)
+    PGL.glNormal3f(0.0, 0.0, 1.0)
+    PGL.glTexCoord4f(0.0, 0.0, 0.0, 1.0)
+    PGL.glEdgeFlag(PGL.GL_TRUE)
+
+
 def mesa_query(diff, fn):
     """``fn(OpenGL.GL)`` on Mesa with the attribute state saved and restored and the matrices
-    reset to identity afterwards (``fn`` must pop what it pushes): for queries."""
+    reset to identity afterwards (``fn`` must pop what it pushes): for queries.  It starts
+    from the initial current colour, normal ... (Mesa's glPopAttrib does not reliably restore
+    them)."""
     ref = diff.mesa
     ref.make_current()
     PGL.glPushAttrib(PGL.GL_ALL_ATTRIB_BITS)
     PGL.glPushClientAttrib(PGL.GL_CLIENT_ALL_ATTRIB_BITS)
+    _initial_current_values()
     try:
         return fn(PGL)
     finally:

@@ -112,6 +112,12 @@ class MesaReference:
             GL.glMatrixMode(mode)
             GL.glPushMatrix()
             GL.glLoadIdentity()
+        # The initial current values: Mesa 22.3's glPopAttrib does not reliably restore
+        # GL_CURRENT_BIT (a glColor of one call would leak into the next).
+        GL.glColor4f(1.0, 1.0, 1.0, 1.0)
+        GL.glNormal3f(0.0, 0.0, 1.0)
+        GL.glTexCoord4f(0.0, 0.0, 0.0, 1.0)
+        GL.glEdgeFlag(GL.GL_TRUE)
         try:
             draw_fn()
         finally:
