@@ -79,17 +79,24 @@ def pop_attrib(ctx) -> None:
 
 
 _CLIENT_VERTEX_ARRAY_BIT = int(E.GL_CLIENT_VERTEX_ARRAY_BIT)
+_CLIENT_PIXEL_STORE_BIT = int(E.GL_CLIENT_PIXEL_STORE_BIT)
 
 
 def push_client_attrib(ctx, mask: int) -> None:
     if len(ctx.client_attrib_stack) >= MAX_ATTRIB_STACK_DEPTH:
         raise GLErrorCode(GL_STACK_OVERFLOW, "client attribute stack overflow")
     saved = {}
-    if mask & _CLIENT_VERTEX_ARRAY_BIT and ctx.client is not None:
+    if mask & _CLIENT_VERTEX_ARRAY_BIT:
+        if ctx.client is None:  # the initial array state, which the pop must restore
+            from glemu.geometry.client_arrays import ClientArrays
+
+            ctx.client = ClientArrays()
         ca = ctx.client
         saved["arrays"] = {n: copy.copy(getattr(ca, n))
                            for n in ("vertex", "normal", "color", "texcoord", "edge")}
         saved["bindings"] = (ca.array_buffer, ca.element_buffer)
+    if mask & _CLIENT_PIXEL_STORE_BIT:
+        saved["pixel_store"] = dict(ctx.pixel_store)
     ctx.client_attrib_stack.append(saved)
 
 
@@ -101,3 +108,6 @@ def pop_client_attrib(ctx) -> None:
         for n, v in saved["arrays"].items():
             setattr(ctx.client, n, v)
         ctx.client.array_buffer, ctx.client.element_buffer = saved["bindings"]
+    if "pixel_store" in saved:
+        ctx.pixel_store.clear()
+        ctx.pixel_store.update(saved["pixel_store"])
