@@ -204,6 +204,11 @@ class Context:
             self.compiling.command(fn, name, args)
             if not self.compiling.executes:
                 return None
+        return self.run(name, fn, *args)
+
+    def run(self, name: str, fn: Callable, *args: Any) -> Any:
+        """Execute ``fn(ctx, *args)`` now (the pending batch drawn first), never compiling it:
+        for direct calls and for the commands of a list being executed."""
         if RECORDER.open:
             self.flush()
         try:
@@ -346,7 +351,9 @@ class Context:
             for kind, payload in lst.items:
                 if kind == "command":
                     fn, fname, args = payload
-                    self.call(fname, fn, *args)
+                    # run, not call: while a GL_COMPILE_AND_EXECUTE list calls this one, only
+                    # the glCallList itself belongs in that list
+                    self.run(fname, fn, *args)
                 elif kind == "geometry":
                     self.flush()
                     self._draw_geometry_item(payload)
