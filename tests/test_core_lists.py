@@ -360,3 +360,27 @@ def test_attrib_push_pop_and_non_list_commands_inside_a_list(diff):
         gl.glDeleteLists(name, 1)
 
     diff.compare(scene).assert_close(max_pixels=0, min_drawn=200)
+
+
+def test_compile_and_execute_calling_another_list(diff):
+    """A list called while a GL_COMPILE_AND_EXECUTE list is compiled runs once, and only the
+    call - not the called list's commands - is compiled into the new list."""
+    def scene(gl):
+        ortho(gl)
+        inner, outer = gl.glGenLists(2), None
+        outer = inner + 1
+        gl.glNewList(inner, gl.GL_COMPILE)
+        gl.glTranslatef(0.3, 0.2, 0.0)
+        gl.glColor3f(0.9, 0.3, 0.1)
+        gl.glRectf(-0.2, -0.2, 0.1, 0.1)
+        gl.glEndList()
+        gl.glTranslatef(-0.7, -0.6, 0.0)
+        gl.glNewList(outer, gl.GL_COMPILE_AND_EXECUTE)
+        gl.glCallList(inner)
+        gl.glRotatef(10.0, 0.0, 0.0, 1.0)
+        gl.glEndList()
+        gl.glCallList(outer)
+        gl.glCallList(outer)
+        gl.glDeleteLists(inner, 2)
+
+    diff.compare(scene).assert_close(max_pixels=0, min_drawn=200)
