@@ -18,11 +18,18 @@ in float g_edge[];
 out Varyings { GLEMU_VARYINGS } v_out;
 
 uniform vec4 u_poly_state;  // x: 1 if front faces are CCW, y: cull faces (0 none, 1 front, 2 back, 3 both)
+// Polygon offset of this pass's edges or vertices (GL_POLYGON_OFFSET_LINE / _POINT, section
+// 3.5.5): x units (already times the depth buffer's resolvable difference), y factor, z 1 when
+// enabled.  The driver's own offset does not apply to the lines and points this program emits.
+uniform vec4 u_poly_offset;
+uniform vec4 u_viewport_scale;  // x, y: half the viewport size; z: (f - n) / 2; w: (f + n) / 2
 
 #if CLIP_PLANE_MASK != 0
 in gl_PerVertex { vec4 gl_Position; float gl_PointSize; float gl_ClipDistance[8]; } gl_in[];
 out float gl_ClipDistance[8];
 #endif
+
+float g_zoffset = 0.0;  // window-space depth offset of the current triangle
 
 void emit(int i, int provoking, float facing) {
     v_out.front = v_in[i].front;
@@ -41,6 +48,13 @@ void emit(int i, int provoking, float facing) {
     v_out.eye_normal = v_in[i].eye_normal;
     v_out.facing = facing;
     gl_Position = gl_in[i].gl_Position;
+    if (g_zoffset != 0.0) {
+        // offset and clamp the window z, as Mesa's offset stage does per vertex
+        vec4 p = gl_Position;
+        float zw = clamp(p.z / p.w * u_viewport_scale.z + u_viewport_scale.w + g_zoffset,
+                         0.0, 1.0);
+        gl_Position.z = (zw - u_viewport_scale.w) / u_viewport_scale.z * p.w;
+    }
     gl_PointSize = gl_in[i].gl_PointSize;
 #if CLIP_PLANE_MASK != 0
     for (int k = 0; k < 8; ++k) gl_ClipDistance[k] = gl_in[i].gl_ClipDistance[k];
@@ -59,6 +73,19 @@ void main() {
     if (front && (POLY_FACES & 1) == 0) return;
     if (!front && (POLY_FACES & 2) == 0) return;
     float facing = front ? 1.0 : 0.0;
+    if (u_poly_offset.z > 0.5 && u_viewport_scale.z != 0.0) {
+        // the triangle's depth slope in window coordinates: max(|dz/dx|, |dz/dy|)
+        vec3 w0 = vec3(a * u_viewport_scale.xy, gl_in[0].gl_Position.z / gl_in[0].gl_Position.w * u_viewport_scale.z);
+        vec3 w1 = vec3(b * u_viewport_scale.xy, gl_in[1].gl_Position.z / gl_in[1].gl_Position.w * u_viewport_scale.z);
+        vec3 w2 = vec3(c * u_viewport_scale.xy, gl_in[2].gl_Position.z / gl_in[2].gl_Position.w * u_viewport_scale.z);
+        vec3 e = w0 - w2, f = w1 - w2;
+        float det = e.x * f.y - e.y * f.x;
+        if (det != 0.0) {
+            float dzdx = abs((e.y * f.z - e.z * f.y) / det);
+            float dzdy = abs((e.z * f.x - e.x * f.z) / det);
+            g_zoffset = u_poly_offset.x + max(dzdx, dzdy) * u_poly_offset.y;
+        }
+    }
 #if POLY_OUTPUT == 1
     // Edges in the order Mesa's unfilled stage draws them (v2-v0, v0-v1, v1-v2): where two
     // edges cover a pixel, the last one drawn colours it.

@@ -244,6 +244,14 @@ class Renderer:
                                         edges.reshape(-1).astype(np.float32))
             key, prog = self._program(pv_mat, output, faces[mode])
             prog["u_poly_state"].value = (1.0 if p.front_face == GL_CCW else 0.0, 0.0, 0.0, 0.0)
+            on = p.offset_line if mode == GL_LINE else p.offset_point
+            # units times the resolvable difference of a 24-bit depth buffer (times 2, as
+            # Mesa's draw module scales it)
+            prog["u_poly_offset"].value = (p.offset_units * 2.0 / ((1 << 24) - 1),
+                                           p.offset_factor, 1.0 if on else 0.0, 0.0)
+            vx, vy, vw, vh = st.transform.viewport
+            n, f = st.transform.depth_range
+            prog["u_viewport_scale"].value = (vw / 2.0, vh / 2.0, (f - n) / 2.0, (f + n) / 2.0)
             self.pipeline.apply(st, cull=None, clip_mask=key.clip_mask, base_mode=base)
             self.poly_stream.vao(prog, materials=pv_mat, edges=True, indexed=False).render(
                 P.GL_TRIANGLES, vertices=len(idx))
