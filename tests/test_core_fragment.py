@@ -223,6 +223,33 @@ def test_polygon_offset_fill(diff):
     assert (c.expected[..., 1] > 0).sum() == 0
 
 
+@pytest.mark.parametrize("mode,offset", [("GL_LINE", (-1.0, -1.0)), ("GL_LINE", (0.0, -4.0)),
+                                         ("GL_LINE", (-2.0, 0.0)), ("GL_POINT", (-1.0, -1.0)),
+                                         ("GL_LINE", (1.0, 1.0))])
+def test_polygon_offset_line_and_point(diff, mode, offset):
+    """Hidden-line drawing: the filled shape, then its outline (or vertices) in front of it
+    through GL_POLYGON_OFFSET_LINE / _POINT (section 3.5.5) - glemu offsets the edges it
+    emits itself; a positive offset pushes them behind the fill."""
+    def scene(gl):
+        ortho(gl)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glDepthRange(0.1, 0.9)
+        gl.glRotatef(30.0, 1.0, 0.5, 0.0)
+        _tri(gl, (0.2, 0.2, 0.8, 1), [(-0.8, -0.7, -0.6), (0.7, -0.6, 0.6), (0.1, 0.8, 0.1)])
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, getattr(gl, mode))
+        gl.glPointSize(3.0)
+        gl.glEnable(gl.GL_POLYGON_OFFSET_LINE if mode == "GL_LINE" else
+                    gl.GL_POLYGON_OFFSET_POINT)
+        gl.glPolygonOffset(*offset)
+        _tri(gl, (1, 1, 0, 1), [(-0.8, -0.7, -0.6), (0.7, -0.6, 0.6), (0.1, 0.8, 0.1)])
+
+    c = diff.compare(scene)
+    c.assert_close(max_pixels=0, min_drawn=500)
+    yellow = int(((c.expected[..., 0] > 200) & (c.expected[..., 2] < 50)).sum())
+    # (pushed back, only the outline pixels outside the filled area stay: about half)
+    assert yellow < 80 if offset[0] > 0 else yellow > 20
+
+
 def test_scissor(diff):
     def scene(gl):
         ortho(gl)
