@@ -54,7 +54,7 @@ def glGetIntegerv(pname):
 
 def _iround(v: float) -> int:
     """Nearest integer, halves away from zero (as Mesa rounds glGetIntegerv values)."""
-    return int(math.floor(v + 0.5)) if v >= 0.0 else -int(math.floor(0.5 - v))
+    return math.floor(v + 0.5) if v >= 0.0 else -math.floor(0.5 - v)
 
 
 def glGetBooleanv(pname):

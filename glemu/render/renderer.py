@@ -249,7 +249,7 @@ class Renderer:
             # Mesa's draw module scales it)
             prog["u_poly_offset"].value = (p.offset_units * 2.0 / ((1 << 24) - 1),
                                            p.offset_factor, 1.0 if on else 0.0, 0.0)
-            vx, vy, vw, vh = st.transform.viewport
+            vw, vh = st.transform.viewport[2:]
             n, f = st.transform.depth_range
             prog["u_viewport_scale"].value = (vw / 2.0, vh / 2.0, (f - n) / 2.0, (f + n) / 2.0)
             self.pipeline.apply(st, cull=None, clip_mask=key.clip_mask, base_mode=base)
