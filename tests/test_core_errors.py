@@ -6,6 +6,7 @@ glemu.config.ERROR_CHECKING = False."""
 from __future__ import annotations
 
 import numpy as np
+import OpenGL.error
 import pytest
 from core_support import error_codes, glemu_query, mesa_query
 
@@ -16,6 +17,7 @@ from glemu.error import GLError, NotEmulatedError
 E_ENUM, E_VALUE, E_OP = 0x0500, 0x0501, 0x0502
 OVERFLOW, UNDERFLOW = 0x0503, 0x0504
 BAD = 0x1234  # not an enumerant of any of these parameters
+GL_ERRORS = (GLError, OpenGL.error.GLError)  # glemu's and PyOpenGL's
 
 _V = np.zeros((3, 3), np.float32)
 
@@ -221,11 +223,10 @@ def test_attrib_stack_overflow(diff, which):
 
 def _push_until_error(gl, push):
     """Push until the GL reports an error: (pushes that succeeded, the error code)."""
-    error_classes = (GLError, __import__("OpenGL.error").error.GLError)
     for n in range(100):
         try:
             push()
-        except error_classes as e:
+        except GL_ERRORS as e:
             return n, int(e.err)
         err = gl.glGetError()
         if err:
@@ -239,7 +240,7 @@ def test_glerror_like_pyopengl(diff):
     def fn(gl):
         try:
             gl.glEnable(BAD)
-        except Exception as e:  # either library's GLError
+        except GL_ERRORS as e:
             return (int(e.err), getattr(e.baseOperation, "__name__", e.baseOperation),
                     e.description, int(gl.glGetError()))
         return None
@@ -264,7 +265,7 @@ def test_error_inside_begin_end_raised_by_glend(diff):
         gl.glVertex2f(0, 0)
         try:
             gl.glEnd()
-        except Exception as e:
+        except GL_ERRORS as e:
             got.append(int(e.err))
         gl.glBegin(gl.GL_POINTS)  # the block did end
         gl.glEnd()
@@ -300,7 +301,7 @@ def test_get_error_between_begin_end(diff):
         inside = int(gl.glGetError())
         try:
             gl.glEnd()
-        except Exception as e:
+        except GL_ERRORS as e:
             return inside, int(e.err), int(gl.glGetError())
         return inside, 0, int(gl.glGetError())
 
@@ -324,7 +325,7 @@ def test_failed_glbegin_is_raised_by_glend(diff):
             got.append("not raised by glBegin")
             gl.glVertex2f(0.0, 0.0)
             gl.glEnd()
-        except Exception as e:
+        except GL_ERRORS as e:
             got += [int(e.err), getattr(e.baseOperation, "__name__", e.baseOperation)]
         got.append(int(gl.glGetError()))
         return got

@@ -428,3 +428,25 @@ def test_folded_quad_strip(diff, mode, shade):
         gl.glEnd()
 
     diff.compare(scene).assert_close(max_pixels=0, min_drawn=15)
+
+
+def test_clears_honour_depth_and_stencil_masks(diff):
+    def scene(gl):
+        ortho(gl)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        _tri(gl, (1, 0, 0, 1), [(-0.9, -0.9, -0.5), (0.9, -0.9, -0.5), (0.0, 0.9, -0.5)])
+        gl.glDepthMask(gl.GL_FALSE)
+        gl.glClear(gl.GL_DEPTH_BUFFER_BIT)  # masked: the red depth stays
+        gl.glDepthMask(gl.GL_TRUE)
+        _tri(gl, (0, 1, 0, 1), [(-0.9, 0.9, 0.0), (0.9, 0.9, 0.0), (0.0, -0.9, 0.0)])
+        gl.glClearStencil(0xFF)
+        gl.glStencilMask(0x0F)
+        gl.glClear(gl.GL_STENCIL_BUFFER_BIT)  # only the low bits: 0x0F
+        gl.glStencilMask(0xFF)
+        gl.glEnable(gl.GL_STENCIL_TEST)
+        gl.glStencilFunc(gl.GL_EQUAL, 0x0F, 0xFF)
+        gl.glDisable(gl.GL_DEPTH_TEST)
+        gl.glColor3f(0, 0, 1)
+        gl.glRectf(0.5, 0.5, 0.95, 0.95)
+
+    diff.compare(scene).assert_close(max_pixels=0, min_drawn=1500)

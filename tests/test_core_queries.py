@@ -100,7 +100,7 @@ def test_get_values_types_and_shapes(diff, fn_name):
         assert np.asarray(a).dtype == np.asarray(e).dtype, p
         if (fn_name, p) in SPEC_NOT_MESA:
             m = np.asarray(actual[p])
-            d = np.asarray(glemu_query(diff, lambda gl: (
+            d = np.asarray(glemu_query(diff, lambda gl, p=p: (
                 _setup(gl), gl.glGetDoublev(getattr(gl, p)), _cleanup(gl))[1]))
             ref = np.sign(d) * np.floor(np.abs(d) + 0.5)  # nearest, halves away from zero
             np.testing.assert_array_equal(m, ref.astype(np.int32), err_msg=p)
