@@ -290,8 +290,8 @@ def test_helpers_inside_begin_end(diff):
     """The helpers' GL calls are errors between glBegin and glEnd (section 2.6.3)."""
     diff.glemu.reset()
     EGL.glBegin(EGL.GL_POINTS)
-    with pytest.raises(EGL.GLError) as e:
-        EGLU.gluPerspective(45.0, 1.0, 1.0, 10.0)
-    EGL.glEnd()
+    EGLU.gluPerspective(45.0, 1.0, 1.0, 10.0)
+    with pytest.raises(EGL.GLError) as e:  # PyOpenGL raises errors made inside from glEnd
+        EGL.glEnd()
     assert e.value.err == EGL.GL_INVALID_OPERATION
     assert np.array_equal(EGL.glGetFloatv(EGL.GL_PROJECTION_MATRIX), np.eye(4, dtype=np.float32))

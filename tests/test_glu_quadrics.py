@@ -417,7 +417,7 @@ def _mesa_error(diff, fn) -> int:
 
 def test_inside_begin_end_is_invalid_operation(diff):
     """libGLU's glBegin inside the program's glBegin is GL_INVALID_OPERATION (section 2.6.3);
-    glemu draws nothing and raises GLError from the GLU call (PyOpenGL raises it from glEnd)."""
+    glemu draws nothing, and glEnd raises the GLError, as PyOpenGL does."""
 
     def mesa(gl, glu):
         q = glu.gluNewQuadric()
@@ -431,9 +431,9 @@ def test_inside_begin_end_is_invalid_operation(diff):
     gl.glClear(gl.GL_COLOR_BUFFER_BIT)
     q = glu.gluNewQuadric()
     gl.glBegin(gl.GL_POINTS)
-    with pytest.raises(GLError) as e:
-        glu.gluDisk(q, 0.0, 1.0, 6, 2)
-    gl.glEnd()
+    glu.gluDisk(q, 0.0, 1.0, 6, 2)
+    with pytest.raises(GLError) as e:  # as PyOpenGL: errors made inside are raised by glEnd
+        gl.glEnd()
     assert e.value.err == gl.GL_INVALID_OPERATION
     assert not diff.glemu.read_pixels().any()
 

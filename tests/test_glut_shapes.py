@@ -297,9 +297,9 @@ def test_inside_begin_end(diff):
     EGL.glClear(EGL.GL_COLOR_BUFFER_BIT)
     EGL.glEnableClientState(EGL.GL_VERTEX_ARRAY)
     EGL.glBegin(EGL.GL_TRIANGLES)
-    with pytest.raises(GLError) as e:
-        EGLUT.glutSolidCube(1.0)
-    EGL.glEnd()
+    EGLUT.glutSolidCube(1.0)
+    with pytest.raises(GLError) as e:  # PyOpenGL raises errors made inside from glEnd
+        EGL.glEnd()
     assert e.value.err == EGL.GL_INVALID_OPERATION
     assert _client_enabled(EGL, EGL.GL_VERTEX_ARRAY) == 1
     assert not diff.glemu.read_pixels().any()

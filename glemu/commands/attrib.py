@@ -95,7 +95,11 @@ def push_client_attrib(ctx, mask: int) -> None:
     if len(ctx.client_attrib_stack) >= MAX_ATTRIB_STACK_DEPTH:
         raise GLErrorCode(GL_STACK_OVERFLOW, "client attribute stack overflow")
     saved = {}
-    if mask & _CLIENT_VERTEX_ARRAY_BIT and ctx.client is not None:
+    if mask & _CLIENT_VERTEX_ARRAY_BIT:
+        if ctx.client is None:  # the initial array state, which the pop must restore
+            from glemu.geometry.client_arrays import ClientArrays
+
+            ctx.client = ClientArrays()
         ca = ctx.client
         saved["arrays"] = {n: copy.copy(getattr(ca, n))
                            for n in ("vertex", "normal", "color", "texcoord", "edge")}

@@ -182,6 +182,11 @@ def _getters() -> dict[int, Callable]:
                  "GL_TEXTURE_COMPRESSION_HINT", "GL_PHONG_HINT_WIN"):
         code = int(getattr(E, name))
         g[code] = lambda c, code=code: (c.state.hints.values.get(code, int(E.GL_DONT_CARE)),)
+    # pixel storage (section 3.6.1)
+    from glemu.commands.pixels import _STORE_FIELDS, store_value
+
+    for code in _STORE_FIELDS:
+        g[code] = lambda c, code=code: (store_value(c, code),)
     # client arrays
     g.update(_client_getters())
     return g

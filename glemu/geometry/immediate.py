@@ -103,10 +103,13 @@ class ImmediateRecorder:
         return bool(self.edge_val[-1]) if self.edge_idx else self.base_edge
 
     # -- flush ------------------------------------------------------------------------------
-    def take(self, front_material, back_material):
+    def take(self, front_material, back_material, quad_split=None):
         """Build the batch's arrays and reset.  Returns (vertices, materials or None, segments,
-        material events): segments as :class:`glemu.geometry.primitives.SegmentBuilder` makes
-        them; the material events are for the caller to apply to the material state."""
+        material events): segments is a list of (base mode, indices, polygon edge flags or
+        None); the material events are for the caller to apply to the material state.
+
+        ``quad_split(positions)``, if given, is asked for each GL_QUADS run which of its quads
+        to split along the v0-v2 diagonal (see primitives.quad_indices); None: none."""
         n = len(self.verts) // 4
         vertices = np.empty((n, STRIDE), dtype=np.float32)
         if n:
@@ -123,7 +126,10 @@ class ImmediateRecorder:
                                  self.edge_val, 1).reshape(n) > 0.5
         builder = P.SegmentBuilder()
         for mode, first, count in self.runs:
-            builder.add(mode, count, first, edge_flags)
+            along = None
+            if mode == P.GL_QUADS and quad_split is not None:
+                along = quad_split(vertices[first:first + count, POS])
+            builder.add(mode, count, first, edge_flags, along_02=along)
         segments = builder.segments
         events = list(self.material_events)
         self.reset()
@@ -150,6 +156,24 @@ class ImmediateRecorder:
                 cur[o:o + len(value)] = value
         out[pos:] = cur
         return out
+
+    _LISTS = ("verts", "normal_idx", "normal_val", "color_idx", "color_val", "tex_idx",
+              "tex_val", "edge_idx", "edge_val", "material_events")
+
+    def snapshot(self) -> dict:
+        """A copy of the pending batch, for :meth:`restore` (the lists are copied; the list
+        objects themselves stay, since the GL entry points hold their bound methods)."""
+        snap = {name: list(getattr(self, name)) for name in self._LISTS}
+        snap["runs"] = [list(r) for r in self.runs]
+        for name in ("open", "base_normal", "base_color", "base_tex", "base_edge"):
+            snap[name] = getattr(self, name)
+        return snap
+
+    def restore(self, snap: dict) -> None:
+        for name in self._LISTS + ("runs",):
+            getattr(self, name)[:] = snap[name]
+        for name in ("open", "base_normal", "base_color", "base_tex", "base_edge"):
+            setattr(self, name, snap[name])
 
     def reset(self) -> None:
         self.open = False

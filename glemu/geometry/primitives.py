@@ -8,9 +8,13 @@ last-vertex convention, so the provoking vertex of each output primitive is its 
   (n-1, 0), provoked by vertex 0, as the table says.
 * triangle strips: triangle i is (i, i+1, i+2) for even i and (i+1, i, i+2) for odd i (the
   winding is kept), provoked by i+2.  Fans: (0, i+1, i+2), provoked by i+2.
-* quads (v0 v1 v2 v3): (v0, v1, v3) and (v1, v2, v3), provoked by the quad's last vertex v3;
-  quad strips: quad i is (2i, 2i+1, 2i+3, 2i+2) and is provoked by vertex 2i+3 - split the same
-  way Mesa's draw module splits them, so Gouraud interpolation matches across the diagonal.
+* quads (v0 v1 v2 v3): (v0, v1, v3) and (v1, v2, v3), provoked by the quad's last vertex v3.
+  Mesa (llvmpipe) splits smooth-shaded quads of non-indexed draws that it passes straight to
+  its rasterizer along the other diagonal, (v0, v1, v2) and (v0, v2, v3); see
+  :func:`mesa_pass_through_quads` and :func:`quad_indices`.
+* quad strips: quad i is (2i, 2i+1, 2i+3, 2i+2) and is provoked by vertex 2i+3, drawn as
+  (2i, 2i+1, 2i+3) then (2i+2, 2i, 2i+3): Mesa's diagonal and triangle order (the order decides
+  which colour wins where the quads of a folded strip overlap).
 * polygons: a fan (i, i+1, 0) ordered so that the first vertex is last and provokes, as GL
   requires for GL_POLYGON, with the polygon's winding unchanged.
 
@@ -91,13 +95,56 @@ def _indices(mode: int, n: int) -> np.ndarray:
         if n < 4:
             return np.empty(0, i32)
         q = np.arange((n - 2) // 2, dtype=i32) * 2
-        return np.stack([q + 2, q, q + 3, q, q + 1, q + 3], axis=1).ravel()
+        return np.stack([q, q + 1, q + 3, q + 2, q, q + 3], axis=1).ravel()
     if mode == GL_POLYGON:
         if n < 3:
             return np.empty(0, i32)
         a = np.arange(1, n - 1, dtype=i32)
         return np.stack([a, a + 1, np.zeros_like(a)], axis=1).ravel()
     raise ValueError(f"not a primitive mode: {mode}")
+
+
+#: Vertices per chunk Mesa's draw module processes at once (its vertex split segment, measured:
+#: one clipped vertex sends exactly the 4096-vertex chunk it is in down the clipping pipeline).
+MESA_DRAW_CHUNK = 4096
+
+
+def mesa_pass_through_quads(inside: np.ndarray) -> np.ndarray:
+    """Which quads of a GL_QUADS run Mesa's draw module would hand to llvmpipe unclipped.
+
+    ``inside``: per vertex of the run, whether it lies inside the clip volume (and on the kept
+    side of every enabled clip plane).  Mesa tests whole chunks of ``MESA_DRAW_CHUNK``
+    vertices: one vertex outside sends its chunk through the clipping pipeline, which splits
+    quads as (v0, v1, v3), (v1, v2, v3); chunks that need no clipping go to llvmpipe's own
+    quad setup, which (for smooth shading) splits them as (v0, v1, v2), (v0, v2, v3).
+    Returns one bool per complete quad: True where the second split applies.
+    """
+    n = len(inside) - len(inside) % 4
+    if n == 0:
+        return np.zeros(0, dtype=bool)
+    chunk = np.arange(n) // MESA_DRAW_CHUNK
+    clipped = np.bincount(chunk, weights=~inside[:n], minlength=int(chunk[-1]) + 1) > 0
+    return ~clipped[chunk[::4]]
+
+
+_QUAD_013 = np.array([0, 1, 3, 1, 2, 3], dtype=np.int32)
+_QUAD_012 = np.array([0, 1, 2, 0, 2, 3], dtype=np.int32)
+_QUAD_EDGES_013 = np.array([[True, False, True], [True, True, False]], dtype=bool)
+_QUAD_EDGES_012 = np.array([[True, True, False], [False, True, True]], dtype=bool)
+_QUAD_STRIP_EDGES = np.array([[True, True, False], [True, False, True]], dtype=bool)
+
+
+def quad_indices(along_02: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Indices and polygon edge flags of GL_QUADS whose quad q is split along its v0-v2
+    diagonal where ``along_02[q]`` (else along v1-v3, as :func:`indices` splits them).
+
+    The v0-v2 split does not end a quad's triangles with v3, so it is only right where the
+    provoking vertex does not matter (smooth shading), which is where Mesa uses it."""
+    q = len(along_02)
+    base = (np.arange(q, dtype=np.int32) * 4)[:, None]
+    idx = np.where(along_02[:, None], _QUAD_012, _QUAD_013) + base
+    edges = np.where(along_02[:, None, None], _QUAD_EDGES_012, _QUAD_EDGES_013)
+    return idx.reshape(-1).astype(np.int32), edges.reshape(-1, 3)
 
 
 def polygon_edges(mode: int, n: int) -> np.ndarray | None:
@@ -115,7 +162,7 @@ def polygon_edges(mode: int, n: int) -> np.ndarray | None:
         return np.ones((t, 3), dtype=bool)
     if mode in (GL_QUADS, GL_QUAD_STRIP):
         t = len(indices(mode, n)) // 3
-        pattern = np.array([[True, False, True], [True, True, False]], dtype=bool)
+        pattern = _QUAD_EDGES_013 if mode == GL_QUADS else _QUAD_STRIP_EDGES
         return np.tile(pattern, (t // 2, 1))
     # polygon: triangle (i, i+1, 0): edge i->i+1 is real; i+1 -> 0 only for the last triangle;
     # 0 -> i only for the first.
@@ -128,64 +175,39 @@ def polygon_edges(mode: int, n: int) -> np.ndarray | None:
     return flags
 
 
-@lru_cache(maxsize=512)
-def _quad_alt_cached(count: int) -> np.ndarray:
-    q = np.arange(count // 4, dtype=np.int32) * 4
-    idx = np.stack([q, q + 1, q + 2, q, q + 2, q + 3], axis=1).ravel()
-    idx.setflags(write=False)
-    return idx
-
-
-def smooth_quad_indices(count: int) -> np.ndarray:
-    """GL_QUADS split along v0-v2: (v0, v1, v2), (v0, v2, v3).
-
-    Mesa's llvmpipe splits a quad this way when no vertex of the draw needs clipping, and along
-    v1-v3 (the split :func:`indices` gives, whose last vertex v3 provokes both triangles) when
-    one does.  The choice changes smooth-shaded colours inside the quad, never flat ones, so the
-    renderer uses this split for smooth shading of unclipped draws.
-    """
-    if count <= 4096:
-        return _quad_alt_cached(count)
-    return _quad_alt_cached.__wrapped__(count)
-
-
 class SegmentBuilder:
     """Consecutive GL primitive runs -> segments of one base type each, in order.
 
-    A segment is ``(base, indices, edges, alt)``: int32 indices of base primitives; for
-    triangles, per-corner polygon edge flags (see :func:`polygon_edges`); ``alt``, when the
-    segment holds GL_QUADS, the same indices with the quads split along v0-v2 (see
-    :func:`smooth_quad_indices`), else None.
+    A segment is ``(base, indices, edges)``: int32 indices of base primitives and, for
+    triangles, per-corner polygon edge flags (see :func:`polygon_edges`).  Consecutive runs of
+    one base type share a segment: one draw call, the same result as separate ones.
     """
 
     def __init__(self) -> None:
         self.segments: list = []
 
     def add(self, mode: int, count: int, first: int = 0, edge_flags: np.ndarray | None = None,
-            remap: np.ndarray | None = None) -> None:
-        """Add ``count`` vertices of ``mode`` starting at vertex ``first`` (or, with ``remap``,
-        the vertices ``remap[0:count]``); ``edge_flags``: per vertex, glEdgeFlag values."""
+            remap: np.ndarray | None = None, along_02: np.ndarray | None = None) -> None:
+        """Add ``count`` vertices of ``mode`` from vertex ``first`` on (or, with ``remap``, the
+        vertices ``remap[0:count]``).  ``edge_flags``: per vertex, the glEdgeFlag values;
+        ``along_02``: for GL_QUADS, per quad, whether to split it along v0-v2
+        (:func:`quad_indices`)."""
         base = BASE[mode]
-        local = indices(mode, count)
+        if along_02 is not None and along_02.any():
+            local, edges = quad_indices(along_02)
+        else:
+            local = indices(mode, count)
+            edges = polygon_edges(mode, count)
         if not len(local):
             return
-        edges = polygon_edges(mode, count)
+        idx = remap[local].astype(np.int32) if remap is not None else local + np.int32(first)
         if edges is not None and edge_flags is not None:
-            edges = edges & edge_flags[local.reshape(-1, 3)]
-        alt_local = smooth_quad_indices(count) if mode == GL_QUADS else None
-        if remap is not None:
-            idx = remap[local].astype(np.int32)
-            alt = remap[alt_local].astype(np.int32) if alt_local is not None else None
-        else:
-            idx = local + np.int32(first)
-            alt = alt_local + np.int32(first) if alt_local is not None else None
+            # with ``remap`` the flags are per element of the run, else per batch vertex
+            at = local if remap is not None else idx
+            edges = edges & edge_flags[at.reshape(-1, 3)]
         if self.segments and self.segments[-1][0] == base:
-            pbase, pidx, pedges, palt = self.segments[-1]
-            if palt is not None or alt is not None:
-                palt = pidx if palt is None else palt
-                alt = idx if alt is None else alt
-                alt = np.concatenate((palt, alt))
+            _, pidx, pedges = self.segments[-1]
             merged_edges = np.vstack((pedges, edges)) if base == GL_TRIANGLES else None
-            self.segments[-1] = (base, np.concatenate((pidx, idx)), merged_edges, alt)
+            self.segments[-1] = (base, np.concatenate((pidx, idx)), merged_edges)
         else:
-            self.segments.append((base, np.ascontiguousarray(idx, dtype=np.int32), edges, alt))
+            self.segments.append((base, np.ascontiguousarray(idx, dtype=np.int32), edges))

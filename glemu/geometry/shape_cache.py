@@ -93,15 +93,14 @@ class Entry:
         self.item: DL.GeometryItem | None = None
         self.no_edges: list | None = None
         if geometry.segments:
-            self.item = ctx._make_geometry(geometry.vertices, None, geometry.segments,
-                                           clip_dependent_quads=True)
+            self.item = ctx._make_geometry(geometry.vertices, None, geometry.segments)
 
     def segments_without_edges(self) -> list:
         """The item's segments with every polygon edge flagged off (glEdgeFlag(GL_FALSE) before
         the shape: section 3.5.4, polygon-mode outlines and points draw no such edge)."""
         if self.no_edges is None:
-            self.no_edges = [(b, f, c, None if e is None else np.zeros_like(e), a)
-                             for b, f, c, e, a in self.item.segments]
+            self.no_edges = [(b, f, c, None if e is None else np.zeros_like(e))
+                             for b, f, c, e in self.item.segments]
         return self.no_edges
 
     def release(self) -> None:
@@ -196,7 +195,8 @@ def draw(name: str, key: Hashable, generate: Callable[[], list[Primitive]],
                                                                        g.segments)))
         if after:
             ctx.compiling.items.append(("current", dict(after)))
-        return entry
+        if not ctx.compiling.executes:
+            return entry
     if RECORDER.open:
         ctx.flush()
     item = entry.item

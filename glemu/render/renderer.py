@@ -35,35 +35,6 @@ _FACE_BITS = {GL_FRONT: 1, GL_BACK: 2, GL_FRONT_AND_BACK: 3}
 _CULL_FOR_KEEP = {3: None, 1: GL_BACK, 2: GL_FRONT}
 
 
-def needs_clipping(state: GLState, positions: np.ndarray) -> bool:
-    """Whether any vertex lies outside the view volume or behind an enabled clip plane
-    (section 2.12) - what decides how Mesa splits the quads of a draw."""
-    t = state.transform
-    mv = np.array(t.modelview.top.to_list(), dtype=np.float32)  # rows are GL columns
-    pj = np.array(t.projection.top.to_list(), dtype=np.float32)
-    eye = positions @ mv
-    clip = eye @ pj
-    w = clip[:, 3:4]
-    if (np.abs(clip[:, :3]) > w).any():
-        return True
-    for plane, on in zip(t.clip_planes, t.clip_enabled):
-        if on and (eye @ np.asarray(plane, dtype=np.float32) < 0).any():
-            return True
-    return False
-
-
-class _LazyClipTest:
-    """``needs_clipping`` of a batch, computed on first use (only quads ask)."""
-
-    def __init__(self, state: GLState, vertices: np.ndarray) -> None:
-        self._state, self._vertices, self._value = state, vertices, None
-
-    def __bool__(self) -> bool:
-        if self._value is None:
-            self._value = needs_clipping(self._state, self._vertices[:, 0:4])
-        return self._value
-
-
 class Renderer:
     def __init__(self, mgl: moderngl.Context, raw, state: GLState) -> None:
         self.mgl = mgl
@@ -170,6 +141,35 @@ class Renderer:
             self._uploaded[2] = fkey
             self.uniform_uploads += 1
 
+    # -- Mesa's quad split ----------------------------------------------------------------------
+    def mesa_quad_split(self, positions: np.ndarray) -> np.ndarray | None:
+        """For a GL_QUADS run of a non-indexed draw (immediate mode, glDrawArrays) with object
+        coordinates ``positions`` (n, 4): per quad, whether Mesa splits it along v0-v2.
+
+        GL leaves the split to the implementation (section 2.6.1).  Mesa's llvmpipe splits
+        quads along v0-v2 where it rasterizes them itself: smooth shading (flat shading takes
+        its constant-interpolation path), both polygon modes GL_FILL (else its draw module's
+        unfilled stage decomposes them) and no clipping in the vertex chunk
+        (primitives.mesa_pass_through_quads).  Measured against Mesa 22.3: polygon offset,
+        two-sided lighting, culling, scissor and blending do not change the split.
+        None: the usual v1-v3 split."""
+        st = self.state
+        p = st.polygon
+        if (st.lighting.shade_model == GL_FLAT or p.mode_front != GL_FILL
+                or p.mode_back != GL_FILL):
+            return None
+        t = st.transform
+        pos = np.asarray(positions, dtype=np.float32)
+        # glm matrices list their columns: row vectors times to_list() are M · v.
+        mv = np.array(t.modelview.top.to_list(), dtype=np.float32)
+        eye = pos @ mv
+        clip = eye @ np.array(t.projection.top.to_list(), dtype=np.float32)
+        inside = np.all(np.abs(clip[:, :3]) <= clip[:, 3:4], axis=1)
+        for i, on in enumerate(t.clip_enabled):
+            if on:
+                inside &= eye @ np.asarray(t.clip_planes[i], dtype=np.float32) >= 0.0
+        return P.mesa_pass_through_quads(inside)
+
     # -- drawing -------------------------------------------------------------------------------
     def _user_cull_bits(self) -> int:
         p = self.state.polygon
@@ -185,42 +185,31 @@ class Renderer:
 
     def draw_dynamic(self, vertices: np.ndarray, materials: np.ndarray | None,
                      segments: list) -> None:
-        """Draw a batch from immediate mode or client arrays (uploaded to the stream buffers).
-        ``segments`` as :class:`glemu.geometry.primitives.SegmentBuilder` makes them."""
+        """Draw a batch from immediate mode or client arrays (uploaded to the stream buffers)."""
         if not segments or not len(vertices):
             return
-        parts, placed, first = [], [], 0
-        for base, idx, edges, alt in segments:
-            parts.append(idx)
-            seg_first, first = first, first + len(idx)
-            alt_first = None
-            if alt is not None:
-                parts.append(alt)
-                alt_first, first = first, first + len(alt)
-            placed.append((base, seg_first, len(idx), edges, alt_first, idx))
-        all_idx = parts[0] if len(parts) == 1 else np.concatenate(parts)
+        if len(segments) == 1:
+            all_idx = segments[0][1]
+        else:
+            all_idx = np.concatenate([s[1] for s in segments])
         self.stream.upload(vertices, np.ascontiguousarray(all_idx, dtype=np.int32), materials)
-        clipped = _LazyClipTest(self.state, vertices)
-        for base, seg_first, n, edges, alt_first, idx in placed:
+        first = 0
+        for base, idx, edges in segments:
+            n = len(idx)
             if n:
-                self._draw(self.stream, base, seg_first, n, materials is not None,
-                           lambda idx=idx, edges=edges: (vertices, idx, materials, edges),
-                           alt_first, clipped)
+                self._draw(self.stream, base, first, n, materials is not None,
+                           lambda idx=idx, edges=edges: (vertices, idx, materials, edges))
+            first += n
 
     def draw_static(self, source: StaticSource, segments: list) -> None:
-        """Draw a display list's geometry: ``segments`` are (base, first, count, edges,
-        first index of the smooth-quad split or None)."""
-        clipped = None
-        for base, first, count, edges, alt_first in segments:
+        """Draw a display list's geometry: ``segments`` are (base, first, count, edges)."""
+        for base, first, count, edges in segments:
             if count:
-                if alt_first is not None and clipped is None:
-                    clipped = source.clip_test(self.state)
                 self._draw(source, base, first, count, source.has_materials,
-                           lambda s=source, f=first, c=count, e=edges: s.expanded_data(f, c, e),
-                           alt_first, clipped)
+                           lambda s=source, f=first, c=count, e=edges: s.expanded_data(f, c, e))
 
     def _draw(self, source: _Buffers, base: int, first: int, count: int,
-              has_materials: bool, expand, alt_first: int | None = None, clipped=None) -> None:
+              has_materials: bool, expand) -> None:
         st = self.state
         pv_mat = has_materials and st.lighting.enabled
         user_cull = self._user_cull_bits()
@@ -230,8 +219,6 @@ class Renderer:
             return
         if base == P.GL_TRIANGLES and user_cull == 3:
             return
-        if alt_first is not None and st.lighting.shade_model != GL_FLAT and not clipped:
-            first = alt_first  # GL_QUADS of an unclipped smooth draw: split as Mesa does
         cull = _CULL_FOR_KEEP[3 & ~user_cull] if base == P.GL_TRIANGLES and user_cull else None
         _key, prog = self._program(pv_mat)
         self.pipeline.apply(st, cull=cull, clip_mask=_key.clip_mask, base_mode=base)
@@ -266,6 +253,14 @@ class Renderer:
                                         edges.reshape(-1).astype(np.float32))
             key, prog = self._program(pv_mat, output, faces[mode])
             prog["u_poly_state"].value = (1.0 if p.front_face == GL_CCW else 0.0, 0.0, 0.0, 0.0)
+            on = p.offset_line if mode == GL_LINE else p.offset_point
+            # units times the resolvable difference of a 24-bit depth buffer (times 2, as
+            # Mesa's draw module scales it)
+            prog["u_poly_offset"].value = (p.offset_units * 2.0 / ((1 << 24) - 1),
+                                           p.offset_factor, 1.0 if on else 0.0, 0.0)
+            vw, vh = st.transform.viewport[2:]
+            n, f = st.transform.depth_range
+            prog["u_viewport_scale"].value = (vw / 2.0, vh / 2.0, (f - n) / 2.0, (f + n) / 2.0)
             self.pipeline.apply(st, cull=None, clip_mask=key.clip_mask, base_mode=base)
             self.poly_stream.vao(prog, materials=pv_mat, edges=True, indexed=False).render(
                 P.GL_TRIANGLES, vertices=len(idx))
