@@ -144,7 +144,7 @@ def _getters() -> dict[int, Callable]:
     for name in ("GL_RED_BITS", "GL_GREEN_BITS", "GL_BLUE_BITS"):
         add(name, lambda c: (8,))
     add("GL_ALPHA_BITS", lambda c: (8 if fb(c).alpha else 0,))
-    add("GL_DEPTH_BITS", lambda c: (24 if fb(c).depth else 0,))
+    add("GL_DEPTH_BITS", lambda c: (fb(c).depth_bits,))
     add("GL_STENCIL_BITS", lambda c: (8 if fb(c).stencil else 0,))
     for name in ("GL_ACCUM_RED_BITS", "GL_ACCUM_GREEN_BITS", "GL_ACCUM_BLUE_BITS",
                  "GL_ACCUM_ALPHA_BITS", "GL_INDEX_BITS", "GL_AUX_BUFFERS"):

@@ -1,8 +1,9 @@
 """The framebuffer glemu draws into: what a GLUT window or an EGL pbuffer would have.
 
 Colour RGBA8 (RGB8 without alpha bits: alpha then reads back as 1), depth 24 and stencil 8 when
-asked for, optionally multisampled (resolved by a blit before reading).  Built from raw GL
-renderbuffers, because moderngl has no packed depth-stencil renderbuffer, then wrapped by
+asked for (depth 32 without stencil when ``depth_bits=32``: what Mesa's GLX visuals give a GLUT
+window with GLUT_DEPTH and no GLUT_STENCIL), optionally multisampled (resolved by a blit before
+reading).  Built from raw GL renderbuffers, because moderngl has no packed depth-stencil renderbuffer, then wrapped by
 moderngl's ``detect_framebuffer``.
 """
 from __future__ import annotations
@@ -19,7 +20,7 @@ GL_READ_FRAMEBUFFER, GL_DRAW_FRAMEBUFFER = 0x8CA8, 0x8CA9
 GL_COLOR_ATTACHMENT0, GL_DEPTH_ATTACHMENT = 0x8CE0, 0x8D00
 GL_STENCIL_ATTACHMENT, GL_DEPTH_STENCIL_ATTACHMENT = 0x8D20, 0x821A
 GL_RGBA8, GL_RGB8, GL_DEPTH24_STENCIL8, GL_DEPTH_COMPONENT24 = 0x8058, 0x8051, 0x88F0, 0x81A6
-GL_STENCIL_INDEX8 = 0x8D48
+GL_STENCIL_INDEX8, GL_DEPTH_COMPONENT32 = 0x8D48, 0x81A7
 GL_FRAMEBUFFER_COMPLETE = 0x8CD5
 GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT, GL_STENCIL_BUFFER_BIT = 0x4000, 0x100, 0x400
 GL_NEAREST = 0x2600
@@ -31,8 +32,12 @@ class Framebuffer:
 
     def __init__(self, mgl: moderngl.Context, raw: RawGL, width: int, height: int, *,
                  alpha: bool = True, depth: bool = True, stencil: bool = True,
-                 samples: int = 0) -> None:
+                 samples: int = 0, depth_bits: int = 24) -> None:
         self.mgl, self.raw = mgl, raw
+        if depth_bits not in (24, 32):
+            raise ValueError(f"depth_bits must be 24 or 32, got {depth_bits}")
+        #: Bits of the depth buffer (0 without one); 24 whenever there is a stencil buffer.
+        self.depth_bits = (24 if stencil else int(depth_bits)) if depth else 0
         self.width, self.height = int(width), int(height)
         self.alpha, self.depth, self.stencil = alpha, depth, stencil
         self.samples = int(samples)
@@ -71,7 +76,8 @@ class Framebuffer:
                 raw.glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT,
                                               GL_RENDERBUFFER, rb)
             elif self.depth:
-                rb = self._renderbuffer(GL_DEPTH_COMPONENT24, samples)
+                fmt = GL_DEPTH_COMPONENT32 if self.depth_bits == 32 else GL_DEPTH_COMPONENT24
+                rb = self._renderbuffer(fmt, samples)
                 raw.glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
                                               GL_RENDERBUFFER, rb)
             else:
