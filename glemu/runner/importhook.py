@@ -1,0 +1,150 @@
+"""``import OpenGL...`` resolved to glemu: the import hook behind ``glemu run`` and
+``glemu.install()``.
+
+A finder first on ``sys.meta_path`` answers every ``OpenGL`` and ``OpenGL.*`` import:
+
+=============================  ====================================================
+``OpenGL``                     :mod:`glemu.runner.opengl` (PyOpenGL's flags, forwarded to
+                               :mod:`glemu.config`)
+``OpenGL.GL``                  :mod:`glemu.GL`
+``OpenGL.GLU``                 :mod:`glemu.GLU`
+``OpenGL.GLUT``                :mod:`glemu.GLUT`
+``OpenGL.GLUT.freeglut`` ...   glemu.GLUT's names (``special``, ``fonts`` too)
+``OpenGL.error``               :mod:`glemu.error`
+``OpenGL.GL.shaders``          shader helpers that raise NotEmulatedError
+``OpenGL.arrays`` (``vbo``)    :mod:`glemu.runner.opengl.arrays`
+``OpenGL.version``,            PyOpenGL's small helper modules
+``OpenGL.constants``, ...
+=============================  ====================================================
+
+Any other ``OpenGL.*`` module raises ModuleNotFoundError saying glemu does not emulate it (an
+ImportError, so ``try: import OpenGL.X`` / ``except ImportError`` works as with PyOpenGL
+missing a module).  PyOpenGL itself is never imported.
+"""
+from __future__ import annotations
+
+import importlib
+import importlib.abc
+import importlib.machinery
+import sys
+import warnings
+from types import ModuleType
+
+#: ``OpenGL`` module name -> the glemu module that is imported for it.
+ALIASES: dict[str, str] = {
+    "OpenGL": "glemu.runner.opengl",
+    "OpenGL.GL": "glemu.GL",
+    "OpenGL.GLU": "glemu.GLU",
+    "OpenGL.GLUT": "glemu.GLUT",
+    "OpenGL.GLUT.freeglut": "glemu.runner.opengl.glut_parts",
+    "OpenGL.GLUT.special": "glemu.runner.opengl.glut_parts",
+    "OpenGL.GLUT.fonts": "glemu.runner.opengl.glut_parts",
+    "OpenGL.error": "glemu.error",
+    "OpenGL.GL.shaders": "glemu.runner.opengl.shaders",
+    "OpenGL.arrays": "glemu.runner.opengl.arrays",
+    "OpenGL.arrays.vbo": "glemu.runner.opengl.arrays.vbo",
+    "OpenGL.version": "glemu.runner.opengl.version",
+    "OpenGL.constants": "glemu.runner.opengl.constants",
+    "OpenGL.constant": "glemu.runner.opengl.constant",
+    "OpenGL.extensions": "glemu.runner.opengl.extensions",
+}
+
+
+def _is_opengl(name: str) -> bool:
+    return name == "OpenGL" or name.startswith("OpenGL.")
+
+
+class _AliasLoader(importlib.abc.Loader):
+    """Hands back an already-imported glemu module under its ``OpenGL`` name."""
+
+    def __init__(self, target: str) -> None:
+        self.target = target
+        self._module: ModuleType | None = None
+        self._spec = None
+
+    def create_module(self, spec):
+        module = importlib.import_module(self.target)
+        self._module, self._spec = module, module.__spec__
+        return module
+
+    def exec_module(self, module) -> None:
+        # module_from_spec set __spec__ to the OpenGL alias's spec: give the glemu module its
+        # own back (its name, loader and file are untouched).
+        module.__spec__ = self._spec
+
+
+class OpenGLFinder(importlib.abc.MetaPathFinder):
+    """The meta path finder that maps the ``OpenGL`` package onto glemu."""
+
+    def find_spec(self, fullname, path=None, target=None):
+        if not _is_opengl(fullname):
+            return None
+        target_name = ALIASES.get(fullname)
+        if target_name is None:
+            raise ModuleNotFoundError(
+                f"No module named {fullname!r}: glemu does not emulate it (glemu provides "
+                f"{', '.join(sorted(ALIASES))})", name=fullname)
+        is_package = any(other.startswith(fullname + ".") for other in ALIASES)
+        return importlib.machinery.ModuleSpec(fullname, _AliasLoader(target_name),
+                                              is_package=is_package)
+
+
+_FINDER = OpenGLFinder()
+
+
+def installed() -> bool:
+    return _FINDER in sys.meta_path
+
+
+def _evict_pyopengl() -> list[str]:
+    names = [n for n in sys.modules if _is_opengl(n)]
+    for n in names:
+        del sys.modules[n]
+    return names
+
+
+def install() -> None:
+    """Make ``import OpenGL`` (and its submodules) give glemu's modules from now on.
+
+    Modules that imported the real PyOpenGL before this keep it; a warning says so when
+    PyOpenGL was already imported.
+    """
+    if installed():
+        return
+    if _evict_pyopengl():
+        warnings.warn("glemu.install(): PyOpenGL was imported already; code that imported it "
+                      "before keeps using it", RuntimeWarning, stacklevel=2)
+    sys.meta_path.insert(0, _FINDER)
+
+
+def uninstall() -> None:
+    """Undo :func:`install`: ``OpenGL`` imports find PyOpenGL (if installed) again."""
+    while _FINDER in sys.meta_path:
+        sys.meta_path.remove(_FINDER)
+    for n in [n for n in sys.modules if _is_opengl(n)]:
+        del sys.modules[n]
+
+
+class installed_for_run:
+    """Context manager for one script run: the hook installed and every ``OpenGL`` module
+    entry (the real PyOpenGL's too, e.g. in a test process) set aside, then put back."""
+
+    def __enter__(self) -> installed_for_run:
+        self._saved = {n: m for n, m in sys.modules.items() if _is_opengl(n)}
+        for n in self._saved:
+            del sys.modules[n]
+        self._was_installed = installed()
+        if not self._was_installed:
+            sys.meta_path.insert(0, _FINDER)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        if not self._was_installed:
+            while _FINDER in sys.meta_path:
+                sys.meta_path.remove(_FINDER)
+        for n in [n for n in sys.modules if _is_opengl(n)]:
+            del sys.modules[n]
+        sys.modules.update(self._saved)
+
+
+__all__ = ["ALIASES", "OpenGLFinder", "install", "installed", "installed_for_run", "uninstall"]

@@ -1,0 +1,4 @@
+"""``OpenGL.constant``: named integer constants."""
+from glemu._constant import Constant
+
+IntConstant = Constant

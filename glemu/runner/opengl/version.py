@@ -1,0 +1,2 @@
+"""``OpenGL.version``."""
+from glemu.runner.opengl import __version__  # noqa: F401
