@@ -85,10 +85,20 @@ def deliver_key(win: Window, key: bytes | str | int, x: int | None = None,
     elif isinstance(key, str):
         key = key.encode("latin-1")
     x, y = _position(win, x, y)
-    if STATE.active_menu is not None and not up:
-        if text_menu_key(key):
-            return
-    _with_modifiers(win, "KeyboardUp" if up else "Keyboard", modifiers, bytes(key[:1]), x, y)
+    key = bytes(key[:1])
+    if up and key in _SWALLOWED:
+        _SWALLOWED.discard(key)
+        return
+    if STATE.active_menu is not None:
+        if not up:
+            _SWALLOWED.add(key)
+            text_menu_key(key)
+        return
+    _with_modifiers(win, "KeyboardUp" if up else "Keyboard", modifiers, key, x, y)
+
+
+#: Keys whose press went to a menu: their release goes nowhere either.
+_SWALLOWED: set[bytes] = set()
 
 
 def deliver_special(win: Window, key: int, x: int | None = None, y: int | None = None,
@@ -182,6 +192,13 @@ class GlfwEvents:
             return
         if up:
             char = self._pressed_chars.pop(key, None)
+            if char is not None and 65 <= key <= 90:
+                # X looks the release up with the modifiers held at release time.
+                if mods & _GLFW_MOD_CONTROL:
+                    char = bytes([key - 64])
+                else:
+                    upper = bool(mods & _GLFW_MOD_SHIFT) != bool(mods & _GLFW_MOD_CAPS_LOCK)
+                    char = bytes([key if upper else key + 32])
             if char is not None:
                 self.queue.append(("key", char, x, y, modifiers, True))
             return

@@ -16,7 +16,7 @@ _EPILOG = """\
 frames and time:
   The N-th frame is the one the N-th display callback presents in the script's first window.
   Frame 1 is the script's initial state; idle and timer callbacks start after it.  Unless
-  --real-time is given, a virtual clock (time.time, time.perf_counter, time.monotonic,
+  --real-time is given (or a window runs with no frame target), a virtual clock (time.time, time.perf_counter, time.monotonic,
   glutGet(GLUT_ELAPSED_TIME)) advances --dt per frame and timers fire by it without waiting;
   random and numpy.random are seeded with --seed.  Two runs give the same frames.
 
@@ -130,8 +130,11 @@ def _cmd_run(args: argparse.Namespace) -> int:
     frames = args.frames
     if frames is None and (headless or args.snapshot):
         frames = 1
+    # An interactive window (no frame target) runs in real time; frames that are counted
+    # (headless, --frames, --snapshot) run on the virtual clock unless --real-time.
+    real_time = bool(args.real_time) or (not headless and frames is None)
     opts = RunOptions(frames=frames, size=args.size, argv=tuple(args.args), seed=args.seed,
-                      real_time=args.real_time, headless=headless, events=events,
+                      real_time=real_time, headless=headless, events=events,
                       timeout=args.timeout)
     if args.dt is not None:
         opts.dt = args.dt

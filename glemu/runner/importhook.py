@@ -57,7 +57,8 @@ def _is_opengl(name: str) -> bool:
 class _AliasLoader(importlib.abc.Loader):
     """Hands back an already-imported glemu module under its ``OpenGL`` name."""
 
-    def __init__(self, target: str) -> None:
+    def __init__(self, alias: str, target: str) -> None:
+        self.alias = alias
         self.target = target
         self._module: ModuleType | None = None
         self._spec = None
@@ -71,6 +72,15 @@ class _AliasLoader(importlib.abc.Loader):
         # module_from_spec set __spec__ to the OpenGL alias's spec: give the glemu module its
         # own back (its name, loader and file are untouched).
         module.__spec__ = self._spec
+        # ``from OpenGL.GL import shaders`` looks the submodule up as an attribute, or imports
+        # it under the module's real name (glemu.GL.shaders, which does not exist): so the
+        # alias children of a glemu package are imported with it and set as attributes.
+        alias = self.alias
+        for child in ALIASES:
+            head, _, tail = child.rpartition(".")
+            if head == alias and not hasattr(module, tail) and \
+                    not ALIASES[alias].startswith("glemu.runner.opengl"):
+                setattr(module, tail, importlib.import_module(child))
 
 
 class OpenGLFinder(importlib.abc.MetaPathFinder):
@@ -85,7 +95,7 @@ class OpenGLFinder(importlib.abc.MetaPathFinder):
                 f"No module named {fullname!r}: glemu does not emulate it (glemu provides "
                 f"{', '.join(sorted(ALIASES))})", name=fullname)
         is_package = any(other.startswith(fullname + ".") for other in ALIASES)
-        return importlib.machinery.ModuleSpec(fullname, _AliasLoader(target_name),
+        return importlib.machinery.ModuleSpec(fullname, _AliasLoader(fullname, target_name),
                                               is_package=is_package)
 
 

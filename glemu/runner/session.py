@@ -121,9 +121,10 @@ class RunDriver:
         return width, height
 
     def _main_window(self):
+        """The script's first window (after it is gone, the first of those it makes next)."""
         core, _w = _glut()
-        if self.main is None and core.STATE.windows:
-            self.main = core.STATE.windows[min(core.STATE.windows)]
+        if (self.main is None or self.main.destroyed) and core.STATE.live_windows():
+            self.main = min(core.STATE.live_windows(), key=lambda w: w.id)
         return self.main
 
     # -- time -----------------------------------------------------------------------------------

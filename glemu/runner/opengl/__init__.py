@@ -39,7 +39,7 @@ def _environ_flag(name: str, default):
 
 
 for _name, _default in FLAGS.items():
-    if not hasattr(_config, _name) or f"PYOPENGL_{_name}" in os.environ:
+    if f"PYOPENGL_{_name}" in os.environ:
         setattr(_config, _name, _environ_flag(_name, _default))
 
 
@@ -49,10 +49,19 @@ def setPlatform(key: str) -> None:
     os.environ["PYOPENGL_PLATFORM"] = key
 
 
+#: ``from OpenGL import GL`` finds these as attributes (imported on first use).
+SUBMODULES = ("GL", "GLU", "GLUT", "error", "arrays", "version", "constants", "constant",
+              "extensions")
+
+
 class _OpenGLModule(types.ModuleType):
     def __getattr__(self, name: str):
         if name in FLAGS:
-            return getattr(_config, name)
+            return getattr(_config, name, _environ_flag(name, FLAGS[name]))
+        if name in SUBMODULES:
+            import importlib
+
+            return importlib.import_module(f"OpenGL.{name}")
         raise AttributeError(f"module 'OpenGL' (glemu) has no attribute {name!r}")
 
     def __setattr__(self, name: str, value) -> None:
