@@ -1,0 +1,188 @@
+"""The same scripts on glemu (``glemu run --headless`` / run_script) and on PyOpenGL + freeglut
++ Mesa on Xvfb (tests/pyopengl_glut_wrapper.py): frames and what GLUT reports must agree.
+
+Skipped with the reason when Xvfb, freeglut or PyOpenGL's GLX platform is not available."""
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from glut_harness import DEMOS, HERE, WRAPPER, Xvfb, differing, glemu_run, load_png, \
+    reference_frame
+
+from glemu.GLUT import _constants as K
+from glemu.runner import run_script
+
+pytestmark = pytest.mark.oracle
+SCRIPTS = HERE / "glut_scripts"
+
+
+@pytest.fixture(scope="module")
+def xvfb():
+    if shutil.which("Xvfb") is None:
+        pytest.skip("Xvfb is not installed")
+    try:
+        server = Xvfb()
+    except RuntimeError as exc:
+        pytest.skip(str(exc))
+    probe = subprocess.run([sys.executable, "-c", "from OpenGL.GLUT import glutInit; "
+                            "glutInit(['x'])"], env=server.env(), capture_output=True,
+                           text=True, timeout=30)
+    if probe.returncode != 0:
+        server.close()
+        pytest.skip(f"PyOpenGL's GLUT (freeglut, GLX) does not start: {probe.stderr[-300:]}")
+    yield server
+    server.close()
+
+
+# --------------------------------------------------------------------------- demos
+
+@pytest.mark.parametrize("frames, events", [
+    (1, ()),
+    (15, ()),
+    (9, ("4:key:s", "7:key:l")),     # flat shading, then lighting off
+    (8, ("3:key: ",)),               # paused at frame 3's angle
+])
+def test_spinning_cube_matches_freeglut(xvfb, frames, events):
+    script = DEMOS / "spinning_cube.py"
+    expected = reference_frame(xvfb, script, frames, events=events)
+    actual = run_script(str(script), frames=frames, events=events)
+    assert differing(actual, expected) == 0
+
+
+# The star field is GL_POINTS of size 2 and the orbit a GL_LINE_LOOP: glemu's core draws 3
+# of the 120 wide points one pixel pair off (or not at all at the window's left edge) and one
+# line-loop pixel differently from Mesa (measured: 7 pixels, the same in every frame, none in
+# the GLUT-driven parts: planet positions, menu colours).  That is core rasterization, not the
+# runner; the bound is that measurement plus nothing.
+ORBITS_CORE_PIXELS = 7
+
+
+@pytest.mark.parametrize("frames, events", [
+    (1, ()),
+    (12, ("5:special:UP",)),
+    (10, ("4:menu:right:Colours/Warm", "6:menu:right:Toggle orbits")),
+])
+def test_orbits_matches_freeglut(xvfb, frames, events):
+    script = DEMOS / "orbits.py"
+    expected = reference_frame(xvfb, script, frames, events=events)
+    actual = run_script(str(script), frames=frames, events=events)
+    bound = ORBITS_CORE_PIXELS if "Toggle orbits" not in " ".join(events) else 6
+    assert differing(actual, expected) <= bound
+
+
+def test_teapot_matches_freeglut(xvfb):
+    import glemu.GLU as GLU
+    import glemu.GLUT as GLUT
+
+    if not hasattr(GLUT, "glutSolidTeapot") or not hasattr(GLU, "gluPerspective"):
+        pytest.skip("glutSolidTeapot / gluPerspective are not in this build of glemu yet "
+                    "(glemu.GLUT._shapes, glemu.GLU come from their own parts)")
+    script = DEMOS / "teapot.py"
+    events = ("2:special:LEFT", "3:key:w")
+    for frames in (1, 4):
+        expected = reference_frame(xvfb, script, frames, events=events)
+        assert differing(run_script(str(script), frames=frames, events=events), expected) == 0
+
+
+def test_cli_snapshot_matches_freeglut(xvfb, tmp_path):
+    out = tmp_path / "cube.png"
+    proc = glemu_run(["--headless", "--frames", "6", "--size", "200x150", "--snapshot",
+                      str(out), str(DEMOS / "spinning_cube.py")])
+    assert proc.returncode == 0, proc.stderr
+    expected = reference_frame(xvfb, DEMOS / "spinning_cube.py", 6, size=(200, 150))
+    assert differing(load_png(out), expected) == 0
+
+
+# --------------------------------------------------------------------------- display modes
+
+MODES = {
+    "rgb-single": K.GLUT_RGB | K.GLUT_SINGLE,
+    "rgb-double": K.GLUT_RGB | K.GLUT_DOUBLE,
+    "depth": K.GLUT_RGB | K.GLUT_DOUBLE | K.GLUT_DEPTH,
+    "alpha-depth": K.GLUT_RGBA | K.GLUT_DOUBLE | K.GLUT_ALPHA | K.GLUT_DEPTH,
+    "stencil": K.GLUT_RGB | K.GLUT_DOUBLE | K.GLUT_STENCIL,
+    "all-single": K.GLUT_RGBA | K.GLUT_SINGLE | K.GLUT_ALPHA | K.GLUT_DEPTH | K.GLUT_STENCIL,
+    "multisample": K.GLUT_RGB | K.GLUT_DOUBLE | K.GLUT_DEPTH | K.GLUT_MULTISAMPLE,
+}
+
+
+@pytest.mark.parametrize("name", list(MODES))
+def test_display_mode_framebuffer_matches_freeglut(xvfb, name):
+    mode = int(MODES[name])
+    script = SCRIPTS / "display_modes.py"
+    expected = _reference_with_args(xvfb, script, [str(mode)])
+    actual = run_script(str(script), argv=[str(mode)])
+    if mode & K.GLUT_MULTISAMPLE:
+        # Mesa's GLX visual on Xvfb reports 4 samples (GL_SAMPLES, GLUT_WINDOW_NUM_SAMPLES, as
+        # glemu does) but what it shows has no antialiasing: 5 colours only, edges a little
+        # off the single-sampled ones (one sample per pixel kept, not the average).  glemu
+        # resolves 4 samples by averaging, as GPUs and Mesa's own FBOs do.  So: away from
+        # edges every pixel is the reference's, and only edge pixels are blended.
+        single = run_script(str(script), argv=[str(mode & ~int(K.GLUT_MULTISAMPLE))])
+        edges = _edge_pixels(single)
+
+        def changed(a, b):
+            return np.abs(a.astype(int) - b.astype(int)).max(axis=2) > 1
+
+        assert not (changed(actual, expected) & ~edges).any()
+        assert changed(actual, single).any() and not (changed(actual, single) & ~edges).any()
+        assert len({tuple(p) for p in actual.reshape(-1, 4)}) > 5  # blended edge colours
+        return
+    assert differing(actual, expected) == 0
+    # What that means (64x48 window): the clear colour's alpha, the depth test where the near
+    # red and far green quads overlap, and the blue stripe, drawn only where the stencil was
+    # set when there is a stencil buffer and everywhere without one (GL 2.1, section 4.1.5).
+    has_depth = bool(mode & (K.GLUT_DEPTH | K.GLUT_STENCIL))  # Mesa: stencil comes with depth
+    overlap = (255, 0, 0) if has_depth else (0, 255, 0)
+    assert actual[2, 62, 3] == (128 if mode & K.GLUT_ALPHA else 255)
+    assert tuple(actual[14, 38, :3]) == overlap
+    assert tuple(actual[24, 32, :3]) == (0, 0, 255)
+    assert tuple(actual[40, 32, :3]) == ((255, 0, 0) if mode & K.GLUT_STENCIL else (0, 0, 255))
+
+
+def _edge_pixels(image):
+    """Pixels with a 4-neighbour of another colour."""
+    rgb = image[..., :3].astype(int)
+    edge = np.zeros(rgb.shape[:2], bool)
+    for axis in (0, 1):
+        d = np.any(np.diff(rgb, axis=axis) != 0, axis=2)
+        if axis == 0:
+            edge[1:] |= d
+            edge[:-1] |= d
+        else:
+            edge[:, 1:] |= d
+            edge[:, :-1] |= d
+    return edge
+
+
+def _reference_with_args(xvfb, script, args):
+    import tempfile
+    from pathlib import Path
+
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "frame.npy"
+        proc = subprocess.run([sys.executable, str(WRAPPER), str(script), "1", str(out), "--",
+                               *args], env=xvfb.env(), capture_output=True, text=True,
+                              timeout=60)
+        assert proc.returncode == 0, proc.stderr
+        return np.load(out)
+
+
+# --------------------------------------------------------------------------- what GLUT reports
+
+@pytest.mark.parametrize("mode", [0, 2, 18, 58, 146])
+def test_glut_reports_what_freeglut_reports(xvfb, mode, capsys, tmp_path):
+    script = SCRIPTS / "glut_probe.py"
+    proc = subprocess.run([sys.executable, str(WRAPPER), str(script), "3",
+                           str(tmp_path / "f.npy"), "--", str(mode)], env=xvfb.env(),
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    run_script(str(script), frames=3, argv=[str(mode)])
+    ours = capsys.readouterr().out.splitlines()
+    theirs = proc.stdout.splitlines()
+    assert len(ours) > 10
+    assert ours == theirs
