@@ -7,14 +7,15 @@ frame N: the reference glemu's runner is compared with.
 
 It gives the script the conditions ``glemu run --headless`` gives it, so that frames can be
 compared one to one: time.time/perf_counter/monotonic on a virtual clock advanced per frame
-(``--dt``), random and numpy.random seeded, idle and timer callbacks held back until frame 1
-has been presented, a redisplay posted after a frame when the script has no idle function
-and no timer pending, and ``--event`` input handed to the script's own callbacks before the
-frame named, at the point of the main loop where glemu delivers it (after the idle callback
-that follows the previous frame; before the timer that makes the next one).  freeglut's own
-timers still run on real time: a timer-driven script must make one frame per timer tick.  Frame N is read with glReadPixels (the back buffer before glutSwapBuffers for a
-double-buffered window, the front buffer after the display callback for a single-buffered
-one), saved as an (H, W, 4) uint8 array (top row first), and the process ends at once.
+(``--dt``), random and numpy.random seeded, idle and timer callbacks held back until frame 1 has
+been presented, a redisplay posted after a frame when the script has no idle function and no
+timer pending, and ``--event`` input handed to the script's own callbacks before the frame
+named, at the point of the main loop where glemu delivers it (after the idle callback that
+follows the previous frame; before the timer that makes the next one). freeglut's own timers
+still run on real time: a timer-driven script must make one frame per timer tick. Frame N is
+read with glReadPixels (the back buffer before glutSwapBuffers for a double-buffered window, the
+front buffer after the display callback for a single-buffered one), saved as an (H, W, 4) uint8
+array (top row first), and the process ends at once.
 
 Only PyOpenGL and freeglut draw here: glemu is not imported.
 """
@@ -72,8 +73,7 @@ def main(argv: list[str]) -> None:
     random.seed(opts["seed"])
     np.random.seed(opts["seed"])
 
-    from OpenGL import GL
-    from OpenGL import GLUT
+    from OpenGL import GL, GLUT
 
     st = {"frames": 0, "main": None, "idle": False, "timers": 0, "keyboard": {},
           "special": {}, "menus": {}, "entries": {}, "attached": {}, "current_menu": None,

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import textwrap
 
-import numpy as np
 import pytest
 from glut_harness import DEMOS, differing, glemu_run, load_png, write_script
 

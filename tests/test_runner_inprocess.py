@@ -109,7 +109,8 @@ def test_virtual_clock_steps_per_frame(tmp_path, capsys):
             glutSwapBuffers()
         def idle():
             glutPostRedisplay()
-        """, capsys, tail=SIMPLE_WINDOW + "glutIdleFunc(idle)\nglutMainLoop()\n", frames=4, dt="0.25")
+        """, capsys, tail=SIMPLE_WINDOW + "glutIdleFunc(idle)\nglutMainLoop()\n", frames=4,
+        dt="0.25")
     assert out == [f"{t} {t} {t} {int(t * 1000)}" for t in (0.0, 0.25, 0.5, 0.75)]
     assert time.time is real_time
 
@@ -419,3 +420,140 @@ def test_demo_keyboard_changes_the_frame():
     paused = run_script(str(DEMOS / "spinning_cube.py"), frames=6, events=["2:key:space"])
     assert not np.array_equal(plain, unlit)
     assert np.array_equal(paused, run_script(str(DEMOS / "spinning_cube.py"), frames=2))
+
+
+# --------------------------------------------------------------------------- more freeglut
+
+def test_window_geometry_changes_call_reshape(tmp_path, capsys):
+    _frame, out = _run(tmp_path, """\
+        count = [0]
+        def display():
+            count[0] += 1
+            print("display", count[0], glutGet(GLUT_WINDOW_WIDTH), glutGet(GLUT_WINDOW_HEIGHT))
+            if count[0] == 1:
+                glutReshapeWindow(50, 20)
+            elif count[0] == 2:
+                glutFullScreen()
+            elif count[0] == 3:
+                glutReshapeWindow(30, 10)      # leaves full screen first
+            glutSwapBuffers()
+        glutInit(sys.argv)
+        glutInitDisplayMode(GLUT_DOUBLE)
+        glutInitWindowSize(40, 30)
+        glutCreateWindow(b"t")
+        glutDisplayFunc(display)
+        glutReshapeFunc(lambda w, h: print("reshape", w, h, glutGet(GLUT_FULL_SCREEN)))
+        glutMainLoop()
+        """, capsys, frames=4)
+    assert out == ["reshape 40 30 0", "display 1 40 30", "reshape 50 20 0", "display 2 50 20",
+                   "reshape 1280 1024 1", "display 3 1280 1024", "reshape 50 20 0",
+                   "reshape 30 10 0", "display 4 30 10"]
+
+
+def test_timers_with_the_same_due_time_fire_in_order(tmp_path, capsys):
+    _frame, out = _run(tmp_path, """\
+        def display():
+            glutSwapBuffers()
+        def timer(value):
+            print("timer", value, glutGet(GLUT_ELAPSED_TIME))
+            if value == 2:
+                glutTimerFunc(0, timer, 9)     # runs on the next main loop iteration
+        """, capsys, frames=3, tail=SIMPLE_WINDOW + textwrap.dedent("""\
+        for value, ms in ((1, 100), (2, 50), (3, 50), (4, 0)):
+            glutTimerFunc(ms, timer, value)
+        glutMainLoop()
+        """))
+    assert out == ["timer 4 16", "timer 2 50", "timer 3 50", "timer 9 50", "timer 1 100"]
+
+
+def test_wheel_warp_and_display_string(tmp_path, capsys):
+    _frame, out = _run(tmp_path, """\
+        glutInit(sys.argv)
+        glutInitDisplayString(b"rgba double depth>=16 samples=2 stencil~4")
+        print("mode", glutGet(GLUT_INIT_DISPLAY_MODE) == (GLUT_RGBA | GLUT_DOUBLE | GLUT_DEPTH
+              | GLUT_MULTISAMPLE | GLUT_STENCIL), glutGet(GLUT_MULTISAMPLE))
+        glutInitDisplayMode(GLUT_DOUBLE)
+        glutCreateWindow(b"t")
+        state = {"frames": 0}
+        def display():
+            state["frames"] += 1
+            if state["frames"] == 2:
+                glutWarpPointer(11, 12)
+            glutSwapBuffers()
+        glutDisplayFunc(display)
+        glutMouseFunc(lambda b, s, x, y: print("mouse", b, s, x, y))
+        glutPassiveMotionFunc(lambda x, y: print("passive", x, y))
+        glutMainLoop()
+        """, capsys, frames=4, events=["2:wheel:up:5:6"])
+    # Without a wheel callback the wheel is buttons 3 (up) / 4 (down), pressed and released.
+    assert out == ["mode True 2", "passive 5 6", "mouse 3 0 5 6", "mouse 3 1 5 6",
+                   "passive 11 12"]
+
+
+def test_wheel_callback_gets_direction(tmp_path, capsys):
+    _frame, out = _run(tmp_path, """\
+        def display():
+            glutSwapBuffers()
+        """, capsys, frames=3, events=["2:wheel:down:3:4", "2:wheel:up"],
+        tail=SIMPLE_WINDOW + "glutMouseWheelFunc(lambda w, d, x, y: print('wheel', w, d, x, y))"
+        "\nglutMouseFunc(lambda *a: print('mouse', *a))\nglutMainLoop()\n")
+    assert out == ["wheel 0 -1 3 4", "wheel 0 1 3 4"]
+
+
+def test_glemu_install_maps_opengl_in_this_process(tmp_path):
+    import importlib
+
+    import glemu
+    from glemu.runner import importhook
+
+    saved = {n: m for n, m in sys.modules.items() if n == "OpenGL" or n.startswith("OpenGL.")}
+    try:
+        with pytest.warns(RuntimeWarning, match="PyOpenGL was imported already"):
+            glemu.install()
+        gl = importlib.import_module("OpenGL.GL")
+        import glemu.GL
+
+        assert gl is glemu.GL
+        from OpenGL import GLUT as glut_via_attribute
+
+        assert glut_via_attribute is importlib.import_module("glemu.GLUT")
+    finally:
+        importhook.uninstall()
+        sys.modules.update(saved)
+    assert importlib.import_module("OpenGL.GL") is saved["OpenGL.GL"]
+
+
+def test_vbo_helper_feeds_vertex_arrays(tmp_path):
+    frame, _out = _run(tmp_path, """\
+        import numpy as np
+        from OpenGL.arrays import vbo
+        data = np.array([[-1, -1, 1, 0, 0], [1, -1, 1, 0, 0], [0, 1, 1, 0, 0]], np.float32)
+        def display():
+            glClear(GL_COLOR_BUFFER_BIT)
+            buffer = vbo.VBO(data)
+            with buffer:
+                glEnableClientState(GL_VERTEX_ARRAY)
+                glEnableClientState(GL_COLOR_ARRAY)
+                glVertexPointer(2, GL_FLOAT, 20, buffer)
+                glColorPointer(3, GL_FLOAT, 20, buffer + 8)
+                glDrawArrays(GL_TRIANGLES, 0, 3)
+            glutSwapBuffers()
+        """, None, tail=SIMPLE_WINDOW + "glutMainLoop()\n")
+    assert tuple(frame[12, 16, :3]) == (255, 0, 0)   # the red triangle's middle
+    assert tuple(frame[1, 1, :3]) == (0, 0, 0)
+
+
+def test_real_time_uses_the_real_clock(tmp_path, capsys):
+    start = time.monotonic()
+    _frame, out = _run(tmp_path, """\
+        import time
+        def display():
+            print("display", time.time() > 1.5e9)
+            glutSwapBuffers()
+        def tick(value):
+            glutPostRedisplay()
+            glutTimerFunc(30, tick, 0)
+        """, capsys, frames=3, real_time=True,
+        tail=SIMPLE_WINDOW + "glutTimerFunc(30, tick, 0)\nglutMainLoop()\n")
+    assert out == ["display True"] * 3
+    assert time.monotonic() - start >= 0.055  # two real 30 ms timer waits

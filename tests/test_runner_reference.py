@@ -10,8 +10,16 @@ import sys
 
 import numpy as np
 import pytest
-from glut_harness import DEMOS, HERE, WRAPPER, Xvfb, differing, glemu_run, load_png, \
-    reference_frame
+from glut_harness import (
+    DEMOS,
+    HERE,
+    WRAPPER,
+    Xvfb,
+    differing,
+    glemu_run,
+    load_png,
+    reference_frame,
+)
 
 from glemu.GLUT import _constants as K
 from glemu.runner import run_script
@@ -75,8 +83,7 @@ def test_orbits_matches_freeglut(xvfb, frames, events):
 
 
 def test_teapot_matches_freeglut(xvfb):
-    import glemu.GLU as GLU
-    import glemu.GLUT as GLUT
+    from glemu import GLU, GLUT
 
     if not hasattr(GLUT, "glutSolidTeapot") or not hasattr(GLU, "gluPerspective"):
         pytest.skip("glutSolidTeapot / gluPerspective are not in this build of glemu yet "

@@ -16,9 +16,10 @@ _EPILOG = """\
 frames and time:
   The N-th frame is the one the N-th display callback presents in the script's first window.
   Frame 1 is the script's initial state; idle and timer callbacks start after it.  Unless
-  --real-time is given (or a window runs with no frame target), a virtual clock (time.time, time.perf_counter, time.monotonic,
-  glutGet(GLUT_ELAPSED_TIME)) advances --dt per frame and timers fire by it without waiting;
-  random and numpy.random are seeded with --seed.  Two runs give the same frames.
+  --real-time is given (or a window runs with no frame target), a virtual clock (time.time,
+  time.perf_counter, time.monotonic, glutGet(GLUT_ELAPSED_TIME)) advances --dt per frame and
+  timers fire by it without waiting; random and numpy.random are seeded with --seed.  Two runs
+  give the same frames.
 
 events (--event FRAME:KIND[:ARGS], repeatable; delivered before frame FRAME >= 2):
   key:a  key:esc  key:ctrl+c  keydown:X  keyup:X  special:F1  special:UP

@@ -107,6 +107,7 @@ class RunDriver:
         self.main = None
         self.result: np.ndarray | None = None
         self._events = sorted(self.opts.events, key=lambda e: e.frame)
+        self._size_used = False
 
     # -- windows --------------------------------------------------------------------------------
     def windowed(self) -> bool:
@@ -116,7 +117,9 @@ class RunDriver:
         return 1 if (self.opts.real_time and self.opts.frames is None) else 0
 
     def initial_size(self, width: int, height: int) -> tuple[int, int]:
-        if self.opts.size is not None and self.main is None:
+        """--size is the first window's size (later windows keep the size they ask for)."""
+        if self.opts.size is not None and not self._size_used:
+            self._size_used = True
             return self.opts.size
         return width, height
 

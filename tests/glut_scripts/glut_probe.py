@@ -62,6 +62,7 @@ glutIdleFunc(lambda: glutPostRedisplay())
 print("device", glutDeviceGet(GLUT_HAS_KEYBOARD), glutDeviceGet(GLUT_HAS_MOUSE),
       glutDeviceGet(GLUT_HAS_JOYSTICK), glutDeviceGet(GLUT_DEVICE_KEY_REPEAT),
       glutLayerGet(GLUT_OVERLAY_POSSIBLE), glutLayerGet(GLUT_LAYER_IN_USE))
-print("extension", glutExtensionSupported(b"GL_EXT_rescale_normal"), glutExtensionSupported(b"GL_nope"))
+print("extension", glutExtensionSupported(b"GL_EXT_rescale_normal"),
+      glutExtensionSupported(b"GL_nope"))
 show("setup")
 glutMainLoop()
