@@ -1,8 +1,8 @@
-"""A lit, spinning teapot - course code as it was written for PyOpenGL + GLUT, unchanged.
+"""The Utah teapot under two coloured lights, with gluPerspective / gluLookAt, rotated with
+the arrow keys and the mouse (drag), wireframe with 'w'.  Uses GLU and freeglut's
+glutSolidTeapot.
 
-    python demos/teapot.py                      # with PyOpenGL + freeglut, where they work
-    glemu run demos/teapot.py                   # the same script on glemu, in a window
-    glemu run --headless --snapshot teapot.png demos/teapot.py
+Runs unchanged on PyOpenGL + freeglut, or on glemu:  glemu run demos/teapot.py
 """
 import sys
 
@@ -10,64 +10,101 @@ from OpenGL.GL import *
 from OpenGL.GLU import *
 from OpenGL.GLUT import *
 
-angle = 0.0
+yaw, pitch = 30.0, 20.0
+wire = False
+drag = None
 
 
 def init():
-    glClearColor(0.1, 0.1, 0.15, 1.0)
+    glClearColor(0.05, 0.05, 0.08, 1.0)
     glEnable(GL_DEPTH_TEST)
     glEnable(GL_LIGHTING)
     glEnable(GL_LIGHT0)
     glEnable(GL_LIGHT1)
     glEnable(GL_NORMALIZE)
-    glShadeModel(GL_SMOOTH)
-    glLightfv(GL_LIGHT0, GL_POSITION, (4.0, 4.0, 6.0, 1.0))
-    glLightfv(GL_LIGHT0, GL_DIFFUSE, (1.0, 0.95, 0.9, 1.0))
+    glLightfv(GL_LIGHT0, GL_POSITION, (3.0, 4.0, 5.0, 1.0))
+    glLightfv(GL_LIGHT0, GL_DIFFUSE, (1.0, 0.9, 0.8, 1.0))
     glLightfv(GL_LIGHT0, GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
-    glLightfv(GL_LIGHT1, GL_POSITION, (-3.0, 1.0, 2.0, 0.0))
-    glLightfv(GL_LIGHT1, GL_DIFFUSE, (0.2, 0.25, 0.4, 1.0))
-    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, (0.15, 0.15, 0.15, 1.0))
-    glMaterialfv(GL_FRONT, GL_AMBIENT, (0.25, 0.15, 0.05, 1.0))
+    glLightfv(GL_LIGHT1, GL_POSITION, (-4.0, 1.0, -2.0, 1.0))
+    glLightfv(GL_LIGHT1, GL_DIFFUSE, (0.2, 0.3, 0.7, 1.0))
+    glMaterialfv(GL_FRONT, GL_AMBIENT, (0.2, 0.1, 0.05, 1.0))
     glMaterialfv(GL_FRONT, GL_DIFFUSE, (0.8, 0.5, 0.2, 1.0))
-    glMaterialfv(GL_FRONT, GL_SPECULAR, (0.9, 0.9, 0.8, 1.0))
+    glMaterialfv(GL_FRONT, GL_SPECULAR, (0.9, 0.9, 0.9, 1.0))
     glMaterialf(GL_FRONT, GL_SHININESS, 60.0)
+
+
+def display():
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
+    glMatrixMode(GL_MODELVIEW)
+    glLoadIdentity()
+    gluLookAt(0.0, 1.0, 5.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+    glRotatef(pitch, 1.0, 0.0, 0.0)
+    glRotatef(yaw, 0.0, 1.0, 0.0)
+    if wire:
+        glutWireTeapot(1.2)
+    else:
+        glutSolidTeapot(1.2)
+    glutSwapBuffers()
 
 
 def reshape(width, height):
     glViewport(0, 0, width, height)
     glMatrixMode(GL_PROJECTION)
     glLoadIdentity()
-    gluPerspective(40.0, width / float(height or 1), 1.0, 50.0)
+    gluPerspective(40.0, width / max(height, 1), 1.0, 20.0)
     glMatrixMode(GL_MODELVIEW)
 
 
-def display():
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
-    glLoadIdentity()
-    gluLookAt(0.0, 2.0, 6.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
-    glRotatef(angle, 0.0, 1.0, 0.0)
-    glutSolidTeapot(1.3)
-    glutSwapBuffers()
-
-
-def idle():
-    global angle
-    angle = (angle + 1.0) % 360.0
+def special(key, x, y):
+    global yaw, pitch
+    if key == GLUT_KEY_LEFT:
+        yaw -= 10.0
+    elif key == GLUT_KEY_RIGHT:
+        yaw += 10.0
+    elif key == GLUT_KEY_UP:
+        pitch -= 10.0
+    elif key == GLUT_KEY_DOWN:
+        pitch += 10.0
     glutPostRedisplay()
 
 
 def keyboard(key, x, y):
+    global wire
     if key in (b"q", b"\x1b"):
         sys.exit(0)
+    if key == b"w":
+        wire = not wire
+        glutPostRedisplay()
 
 
-glutInit(sys.argv)
-glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB | GLUT_DEPTH)
-glutInitWindowSize(480, 360)
-glutCreateWindow(b"glemu teapot")
-init()
-glutDisplayFunc(display)
-glutReshapeFunc(reshape)
-glutIdleFunc(idle)
-glutKeyboardFunc(keyboard)
-glutMainLoop()
+def mouse(button, state, x, y):
+    global drag
+    drag = (x, y) if button == GLUT_LEFT_BUTTON and state == GLUT_DOWN else None
+
+
+def motion(x, y):
+    global yaw, pitch, drag
+    if drag is not None:
+        yaw += (x - drag[0]) * 0.5
+        pitch += (y - drag[1]) * 0.5
+        drag = (x, y)
+        glutPostRedisplay()
+
+
+def main():
+    glutInit(sys.argv)
+    glutInitDisplayMode(GLUT_RGB | GLUT_DOUBLE | GLUT_DEPTH)
+    glutInitWindowSize(256, 256)
+    glutCreateWindow(b"Teapot")
+    init()
+    glutDisplayFunc(display)
+    glutReshapeFunc(reshape)
+    glutSpecialFunc(special)
+    glutKeyboardFunc(keyboard)
+    glutMouseFunc(mouse)
+    glutMotionFunc(motion)
+    glutMainLoop()
+
+
+if __name__ == "__main__":
+    main()

@@ -27,6 +27,7 @@ from glemu.render.framebuffer import Framebuffer
 from glemu.render.renderer import Renderer
 from glemu.state import GLState, next_serial
 from glemu.state.lighting import Material
+from glemu.state.pixels import PixelStoreState
 
 GL_NO_ERROR = 0
 GL_INVALID_OPERATION = 0x0502
@@ -53,7 +54,7 @@ class Context:
 
     def __init__(self, width: int = 256, height: int = 256, *, backend: Backend | str | None = None,
                  alpha: bool = True, depth: bool = True, stencil: bool = True, samples: int = 0,
-                 double_buffered: bool = True) -> None:
+                 double_buffered: bool = True, depth_bits: int = 24) -> None:
         if backend is None or isinstance(backend, str):
             backend = open_headless(backend)
         self.backend = backend
@@ -61,7 +62,8 @@ class Context:
         self.mgl = backend.ctx
         self.raw = RawGL(backend.get_proc_address)
         self.framebuffer = Framebuffer(self.mgl, self.raw, width, height, alpha=alpha,
-                                       depth=depth, stencil=stencil, samples=samples)
+                                       depth=depth, stencil=stencil, samples=samples,
+                                       depth_bits=depth_bits)
         self.double_buffered = double_buffered
         self.state = GLState()
         self.state.transform.viewport = (0, 0, int(width), int(height))
@@ -70,7 +72,13 @@ class Context:
             self.state.color.draw_buffer = self.state.color.read_buffer = 0x0404  # GL_FRONT
         self.renderer = Renderer(self.mgl, self.raw, self.state)
         self.renderer.texture_lookup = self.textures_get
+        self.renderer.pixels.framebuffer = self.framebuffer
+        self.pixel_store = PixelStoreState()
         self.error = GL_NO_ERROR
+        #: Between a glBegin and its glEnd as PyOpenGL's error checker sees it (set by every
+        #: glBegin, even one that fails): errors are then raised by glEnd.
+        self.in_begin = False
+        self.error_detail = ""
         self.lists: dict[int, DL.DisplayList] = {}
         self.compiling: DL.ListBuilder | None = None
         self.list_depth = 0
@@ -142,10 +150,12 @@ class Context:
                 tex.gpu.release()
         self.textures.clear()
         self.client = None
+        self.pixel_store = PixelStoreState()
         self.compiling = None
         self.attrib_stack.clear()
         self.client_attrib_stack.clear()
         self.error = GL_NO_ERROR
+        self.in_begin = False
 
     def __enter__(self) -> "Context":
         return self.make_current()
@@ -163,11 +173,24 @@ class Context:
 
         PyOpenGL's error check reads (and so clears) the flag after each call; glemu does the
         same when it raises, and keeps the first error for glGetError when checking is off.
+        Between glBegin and glEnd PyOpenGL does not check (glGetError is illegal there): the
+        error is recorded and glEnd raises it (:meth:`raise_pending`).
         """
-        if config.ERROR_CHECKING:
+        if config.ERROR_CHECKING and not self.in_begin:
+            if self.error != GL_NO_ERROR:  # an earlier error is still recorded: it is first
+                return self.raise_pending(func, args)
             raise GLError(code, result=detail or None, baseOperation=func, pyArgs=args)
         if self.error == GL_NO_ERROR:
             self.error = code
+            self.error_detail = detail
+
+    def raise_pending(self, func: str, args: tuple = ()) -> None:
+        """With error checking on, raise the recorded error (clearing it) as PyOpenGL's check
+        after ``func`` would."""
+        if config.ERROR_CHECKING and self.error != GL_NO_ERROR:
+            code = self.take_error()
+            raise GLError(code, result=self.error_detail or None,
+                          baseOperation=func, pyArgs=args)
 
     def take_error(self) -> int:
         code, self.error = self.error, GL_NO_ERROR
@@ -178,7 +201,7 @@ class Context:
         """Run state command ``fn(ctx, *args)`` for GL function ``name``.
 
         Between glBegin and glEnd it is GL_INVALID_OPERATION; while a display list is being
-        compiled it is recorded (and, for GL_COMPILE_AND_EXECUTE, run when the list ends);
+        compiled it is recorded (and, for GL_COMPILE_AND_EXECUTE, run at once as well);
         otherwise the pending immediate-mode batch is drawn first, then ``fn`` runs.
         Commands with ``compiled=False`` (queries, client state) always run at once.
         """
@@ -188,7 +211,13 @@ class Context:
         if compiled and self.compiling is not None:
             self.close_list_chunk()
             self.compiling.command(fn, name, args)
-            return None
+            if not self.compiling.executes:
+                return None
+        return self.run(name, fn, *args)
+
+    def run(self, name: str, fn: Callable, *args: Any) -> Any:
+        """Execute ``fn(ctx, *args)`` now (the pending batch drawn first), never compiling it:
+        for direct calls and for the commands of a list being executed."""
         if RECORDER.open:
             self.flush()
         try:
@@ -204,21 +233,17 @@ class Context:
         return cur.normal, cur.color, cur.texcoord
 
     def _sync_current_from_recorder(self, last=None) -> None:
-        """Section 2.7: the current normal, colour, texture coordinates and edge flag are what
-        the batch's last calls left.  ``last``: those values, read before ``rec.take()``
-        (which resets the recorder, and with it what ``last_*`` report)."""
+        """Make the values the batch's last attribute calls left current (section 2.7);
+        ``last``: (normal, colour, texcoord, edge flag) read before the recorder was taken."""
+        rec = RECORDER
         cur = self.state.current
-        n, c, t, e = last if last is not None else self._recorder_last()
+        if last is None:
+            last = rec.last_normal(), rec.last_color(), rec.last_tex(), rec.last_edge()
+        n, c, t, cur.edge_flag = last
         cur.normal, cur.texcoord = n, t
-        cur.edge_flag = e
         if c != cur.color:
             cur.color = c
             self.color_changed()
-
-    @staticmethod
-    def _recorder_last():
-        rec = RECORDER
-        return rec.last_normal(), rec.last_color(), rec.last_tex(), rec.last_edge()
 
     def color_changed(self) -> None:
         """GL_COLOR_MATERIAL: the tracked material parameters follow the current colour."""
@@ -237,14 +262,20 @@ class Context:
         if self.compiling is not None:
             self.close_list_chunk()
             return
+        self._draw_batch()
+
+    def _draw_batch(self) -> None:
+        """Draw what the recorder holds as immediate mode, then empty it."""
+        rec = RECORDER
         if not rec.runs and not rec.material_events:
             self._sync_current_from_recorder()
             rec.reset()
             return
         lt = self.state.lighting
-        last = self._recorder_last()
-        vertices, materials, segments, mat_events = rec.take(lt.materials[0],
-                                                                         lt.materials[1])
+        # take() empties the recorder: read what its attribute calls leave current first.
+        last = rec.last_normal(), rec.last_color(), rec.last_tex(), rec.last_edge()
+        vertices, materials, segments, mat_events = rec.take(
+            lt.materials[0], lt.materials[1], quad_split=self.renderer.mesa_quad_split)
         self.renderer.draw_dynamic(vertices, materials, segments)
         self._apply_material_events(mat_events)
         self._sync_current_from_recorder(last)
@@ -267,6 +298,8 @@ class Context:
         builder = self.compiling
         if builder is None or not rec.open:
             return
+        # GL_COMPILE_AND_EXECUTE: the chunk is also drawn now, exactly as immediate mode.
+        executed = rec.snapshot() if builder.executes else None
         n_, c_, t_ = rec.last_normal(), rec.last_color(), rec.last_tex()
         has_geometry = bool(rec.runs)
         if has_geometry:
@@ -284,6 +317,12 @@ class Context:
         if current:
             builder.items.append(("current", current))
         rec.reset()
+        if executed is not None:
+            rec.restore(executed)
+            cur = self.state.current
+            rec.base_normal, rec.base_color, rec.base_tex = cur.normal, cur.color, cur.texcoord
+            rec.base_edge = cur.edge_flag
+            self._draw_batch()
         rec.open = True
         rec.base_normal, rec.base_color, rec.base_tex = DL.NAN3, DL.NAN4, DL.NAN4
 
@@ -325,7 +364,9 @@ class Context:
             for kind, payload in lst.items:
                 if kind == "command":
                     fn, fname, args = payload
-                    self.call(fname, fn, *args)
+                    # run, not call: while a GL_COMPILE_AND_EXECUTE list calls this one, only
+                    # the glCallList itself belongs in that list
+                    self.run(fname, fn, *args)
                 elif kind == "geometry":
                     self.flush()
                     self._draw_geometry_item(payload)

@@ -1,5 +1,8 @@
 // Fragment stage: face selection for two-sided lighting, per-fragment lighting (GL_PHONG_WIN),
 // texture environment (section 3.8.13), colour sum (3.9), fog (3.10), alpha test (4.1.4).
+#if defined(TEX_CLAMP) && (TEX_CLAMP & 4) != 0
+#extension GL_ARB_texture_query_lod : enable
+#endif
 #include "blocks.glsl"
 #include "material.glsl"
 #include "lighting.glsl"
@@ -10,6 +13,15 @@ out vec4 frag_color;
 
 #ifdef TEXTURE_2D
 uniform sampler2D u_texture0;
+#endif
+#ifdef PIXEL_RECT
+// glBitmap (PIXEL_RECT 1) and glDrawPixels (2): the fragments of a pixel rectangle drawn by
+// shaders/pixel_rect.vert.  u_pixels holds the bitmap / the image in its lower left corner,
+// v_pixel_uv runs 0 .. 1 over the rectangle; u_pixel_depth: the raster position's window z
+// (x) and the image's width and height (yz).
+uniform sampler2D u_pixels;
+uniform vec4 u_pixel_depth;
+in vec2 v_pixel_uv;
 #endif
 
 bool glemu_front_facing() {
@@ -54,6 +66,34 @@ vec4 glemu_texture_env(vec4 cf, vec4 t) {
     else if (has_alpha) a = cf.a * at;
 #endif
     return vec4(c, a);
+}
+
+// The texel lookup of section 3.8.8.  TEX_CLAMP (glemu/render/textures.py clamp_code): bits 0
+// and 1 emulate GL_CLAMP with a linear filter on s and t (clamp to [0, 1], then the sampler's
+// GL_CLAMP_TO_BORDER reads the border colour half a texel outside); bit 2: mipmapped, the level
+// of detail from the unclamped coordinates (the driver's own, queried, where it can be).
+vec4 glemu_texture_lookup(vec4 tc) {
+#if TEX_CLAMP == 0
+    return textureProj(u_texture0, tc);
+#else
+    vec2 st = tc.xy / tc.w;
+    vec2 c = st;
+#if (TEX_CLAMP & 1) != 0
+    c.x = clamp(c.x, 0.0, 1.0);
+#endif
+#if (TEX_CLAMP & 2) != 0
+    c.y = clamp(c.y, 0.0, 1.0);
+#endif
+#if (TEX_CLAMP & 4) != 0
+#ifdef GL_ARB_texture_query_lod
+    return textureLod(u_texture0, c, textureQueryLOD(u_texture0, st).y);
+#else
+    return textureGrad(u_texture0, c, dFdx(st), dFdy(st));
+#endif
+#else
+    return texture(u_texture0, c);
+#endif
+#endif
 }
 #endif
 
@@ -102,9 +142,20 @@ void main() {
     secondary = v_in.front2;
 #endif
 #endif
+#ifdef PIXEL_RECT
+    ivec2 texel = ivec2(floor(v_pixel_uv * u_pixel_depth.yz));
+    texel = clamp(texel, ivec2(0), ivec2(u_pixel_depth.yz) - 1);
+    vec4 pixel = texelFetch(u_pixels, texel, 0);
+#if PIXEL_RECT == 1
+    if (pixel.r < 0.5) discard;
+#else
+    primary = pixel;
+#endif
+    gl_FragDepth = u_pixel_depth.x;
+#endif
     vec4 color = primary;
 #ifdef TEXTURE_2D
-    color = glemu_texture_env(color, textureProj(u_texture0, v_in.texcoord));
+    color = glemu_texture_env(color, glemu_texture_lookup(v_in.texcoord));
 #endif
 #ifdef SEPARATE_SPECULAR
     color.rgb = clamp(color.rgb + secondary.rgb, 0.0, 1.0);
@@ -123,7 +174,11 @@ void main() {
     color.rgb = mix(u_fog_color.rgb, color.rgb, f);
 #endif
 #if ALPHA_FUNC != 0
-    float a = color.a, r = u_alpha_ref.x;
+    // Section 4.1.4: the reference value is converted to fixed point; the fragment's alpha is
+    // compared in the colour buffer's 8 bits too, rounded as the buffer write rounds it (to
+    // nearest even), as Mesa's llvmpipe compares them.
+    float a = roundEven(clamp(color.a, 0.0, 1.0) * 255.0);
+    float r = roundEven(u_alpha_ref.x * 255.0);
 #if ALPHA_FUNC == 1
     discard;
 #elif ALPHA_FUNC == 2

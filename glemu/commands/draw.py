@@ -1,26 +1,25 @@
 """glDrawArrays, glDrawElements, glArrayElement (GL 2.1 specification, section 2.8)."""
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 
 from glemu import _enums as E
 from glemu.commands.errors import invalid_enum, invalid_operation, invalid_value
 from glemu.geometry import display_lists as DL
 from glemu.geometry import primitives as P
+from glemu.geometry.client_arrays import buffer_offset
 
 _INDEX_TYPES = {int(E.GL_UNSIGNED_BYTE): np.uint8, int(E.GL_UNSIGNED_SHORT): np.uint16,
                 int(E.GL_UNSIGNED_INT): np.uint32}
 
 
-def _segments(mode: int, count: int, edge_flags: np.ndarray | None, remap=None) -> list:
-    base = P.BASE[mode]
-    idx = P.run_indices(mode, 0, count)
-    edges = P.polygon_edges(mode, count)
-    if edges is not None and edge_flags is not None:
-        edges = edges & edge_flags[idx.reshape(-1, 3)]
-    if remap is not None:
-        idx = remap[idx]
-    return [(base, np.ascontiguousarray(idx, dtype=np.int32), edges)]
+def _segments(mode: int, count: int, edge_flags: np.ndarray | None, remap=None,
+              along_02: np.ndarray | None = None) -> list:
+    builder = P.SegmentBuilder()
+    builder.add(mode, count, 0, edge_flags, remap, along_02)
+    return builder.segments
 
 
 def _current_or_nan(ctx):
@@ -30,11 +29,16 @@ def _current_or_nan(ctx):
     return c.normal, c.color, c.texcoord
 
 
-def _emit(ctx, vertices: np.ndarray, segments: list) -> None:
+def _emit(ctx, vertices: np.ndarray, segments: list, now_segments: list | None = None) -> None:
+    """Draw, or add to the list being compiled (and, for GL_COMPILE_AND_EXECUTE, draw as well:
+    ``now_segments``, with the current values where the list inherits them)."""
     if ctx.compiling is not None:
         ctx.compiling.items.append(("geometry", ctx._make_geometry(vertices, None, segments)))
-    else:
-        ctx.renderer.draw_dynamic(vertices, None, segments)
+        if not ctx.compiling.executes:
+            return
+        c = ctx.state.current
+        vertices = DL.fill_rows(vertices, c.normal, c.color, c.texcoord)
+    ctx.renderer.draw_dynamic(vertices, None, now_segments or segments)
 
 
 def draw_arrays(ctx, mode: int, first: int, count: int) -> None:
@@ -49,18 +53,25 @@ def draw_arrays(ctx, mode: int, first: int, count: int) -> None:
     ctx.close_list_chunk()
     n, c, t = _current_or_nan(ctx)
     key = None
-    if ctx.compiling is None:
+    if ctx.compiling is None and m != P.GL_QUADS:
         # The same arrays drawn again with the same bytes in them: the stream buffers still
         # hold this batch (data changed in place changes the key, so it is gathered again).
+        # (Not GL_QUADS: their split depends on the transform, Renderer.mesa_quad_split.)
         key = (m, ca.content_key(first, count, n, c, t))
         if ctx.renderer.redraw_stream(key):
             return
     vertices = ca.gather(first, count, n, c, t)
-    segments = _segments(m, count, ca.edge_flags(first, count))
-    if ctx.compiling is not None:
-        _emit(ctx, vertices, segments)
-    else:
+    flags = ca.edge_flags(first, count)
+    segments = _segments(m, count, flags)
+    if key is not None:
         ctx.renderer.draw_dynamic(vertices, None, segments, content_key=key)
+        return
+    now = None
+    if m == P.GL_QUADS and (ctx.compiling is None or ctx.compiling.executes):
+        # Drawn now: Mesa's quad split of non-indexed draws.  (Mesa compiles arrays into
+        # display lists as indexed draws, which keep the usual split.)
+        now = _segments(m, count, flags, along_02=ctx.renderer.mesa_quad_split(vertices[:, :4]))
+    _emit(ctx, vertices, segments, now)
 
 
 def element_indices(ctx, count: int, gltype: int, indices) -> np.ndarray:
@@ -69,12 +80,12 @@ def element_indices(ctx, count: int, gltype: int, indices) -> np.ndarray:
         raise invalid_enum(f"index type 0x{t:X}")
     dt = _INDEX_TYPES[t]
     ca = ctx.client
-    if indices is None or isinstance(indices, (int, np.integer)):
-        if not ca.element_buffer:
-            raise invalid_operation("glDrawElements with an offset and no element buffer bound")
+    off = buffer_offset(indices) if ca.element_buffer else None
+    if off is not None:
         buf = ca.buffers.get(ca.element_buffer)
-        off = int(indices or 0)
         return np.frombuffer(buf, dtype=dt, count=count, offset=off).astype(np.int64)
+    if indices is None or isinstance(indices, ctypes.c_void_p):
+        raise invalid_operation("glDrawElements with an offset and no element buffer bound")
     arr = np.asarray(indices)
     if isinstance(indices, (bytes, bytearray)):
         arr = np.frombuffer(indices, dtype=dt)

@@ -148,7 +148,7 @@ def _getters() -> dict[int, Callable]:
     for name in ("GL_RED_BITS", "GL_GREEN_BITS", "GL_BLUE_BITS"):
         add(name, lambda c: (8,))
     add("GL_ALPHA_BITS", lambda c: (8 if fb(c).alpha else 0,))
-    add("GL_DEPTH_BITS", lambda c: (24 if fb(c).depth else 0,))
+    add("GL_DEPTH_BITS", lambda c: (fb(c).depth_bits,))
     add("GL_STENCIL_BITS", lambda c: (8 if fb(c).stencil else 0,))
     for name in ("GL_ACCUM_RED_BITS", "GL_ACCUM_GREEN_BITS", "GL_ACCUM_BLUE_BITS",
                  "GL_ACCUM_ALPHA_BITS", "GL_INDEX_BITS", "GL_AUX_BUFFERS"):
@@ -169,12 +169,24 @@ def _getters() -> dict[int, Callable]:
     add("GL_TEXTURE_BINDING_2D", lambda c: (tu(c).bound_2d,))
     add("GL_ACTIVE_TEXTURE", lambda c: (int(E.GL_TEXTURE0) + c.state.texture.active,))
     add("GL_CLIENT_ACTIVE_TEXTURE", lambda c: (int(E.GL_TEXTURE0),))
+    # pixel storage, zoom, texture environment
+    from glemu.commands import pixels as PX
+
+    for code in PX._STORE_FIELDS:
+        g[code] = lambda c, code=code: (PX.store_value(c, code),)
+    add("GL_ZOOM_X", lambda c: (c.state.pixel.zoom_x,))
+    add("GL_ZOOM_Y", lambda c: (c.state.pixel.zoom_y,))
     # hints
     for name in ("GL_PERSPECTIVE_CORRECTION_HINT", "GL_POINT_SMOOTH_HINT", "GL_LINE_SMOOTH_HINT",
                  "GL_POLYGON_SMOOTH_HINT", "GL_FOG_HINT", "GL_GENERATE_MIPMAP_HINT",
                  "GL_TEXTURE_COMPRESSION_HINT", "GL_PHONG_HINT_WIN"):
         code = int(getattr(E, name))
         g[code] = lambda c, code=code: (c.state.hints.values.get(code, int(E.GL_DONT_CARE)),)
+    # pixel storage (section 3.6.1)
+    from glemu.commands.pixels import _STORE_FIELDS, store_value
+
+    for code in _STORE_FIELDS:
+        g[code] = lambda c, code=code: (store_value(c, code),)
     # client arrays
     g.update(_client_getters())
     return g

@@ -6,6 +6,7 @@ data drawn, as in GL.  Integer colours and normals are normalized as Table 2.9 s
 """
 from __future__ import annotations
 
+import ctypes
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -129,6 +130,18 @@ class ClientArrays:
         return self.edge.fetch(first, count, False).reshape(-1) != 0
 
 
+def buffer_offset(pointer):
+    """A byte offset into the bound buffer object, as PyOpenGL programs pass one (None, an int
+    or a ctypes.c_void_p); None when ``pointer`` is client data."""
+    if pointer is None:
+        return 0
+    if isinstance(pointer, (int, np.integer)) and not isinstance(pointer, bool):
+        return int(pointer)
+    if isinstance(pointer, ctypes.c_void_p):
+        return int(pointer.value or 0)
+    return None
+
+
 def as_raw(data, gltype: int, size: int) -> tuple[Any, np.ndarray]:
     """A pointer argument as (object to keep, uint8 view of its bytes).  Lists and arrays of
     another type are converted to ``gltype`` first, as PyOpenGL does."""
@@ -148,8 +161,11 @@ def gl_type_of(arr) -> int:
     return _NP_TO_GL.get(np.asarray(arr).dtype, int(E.GL_FLOAT))
 
 
+_INITIAL = ClientArrays()  # answers queries before a program touched any array state
+
+
 def _q(attr: str, field_: str):
-    return lambda c: (getattr(getattr(c.client, attr), field_),)
+    return lambda c: (getattr(getattr(c.client or _INITIAL, attr), field_),)
 
 
 ARRAY_QUERIES = {}
@@ -161,5 +177,6 @@ for _attr, _prefix in (("vertex", "GL_VERTEX_ARRAY"), ("normal", "GL_NORMAL_ARRA
         if hasattr(E, _name):
             ARRAY_QUERIES[int(getattr(E, _name))] = _q(_attr, _field)
     ARRAY_QUERIES[int(getattr(E, _prefix))] = _q(_attr, "enabled")
-ARRAY_QUERIES[int(E.GL_ARRAY_BUFFER_BINDING)] = lambda c: (c.client.array_buffer,)
-ARRAY_QUERIES[int(E.GL_ELEMENT_ARRAY_BUFFER_BINDING)] = lambda c: (c.client.element_buffer,)
+ARRAY_QUERIES[int(E.GL_ARRAY_BUFFER_BINDING)] = lambda c: ((c.client or _INITIAL).array_buffer,)
+ARRAY_QUERIES[int(E.GL_ELEMENT_ARRAY_BUFFER_BINDING)] = lambda c: (
+    (c.client or _INITIAL).element_buffer,)

@@ -134,10 +134,13 @@ class ImmediateRecorder:
         return bool(self.edge_val[-1]) if self.edge_idx else self.base_edge
 
     # -- flush ------------------------------------------------------------------------------
-    def take(self, front_material, back_material):
+    def take(self, front_material, back_material, quad_split=None):
         """Build the batch's arrays and reset.  Returns (vertices, materials or None, segments,
         material events): segments is a list of (base mode, indices, polygon edge flags or
-        None); the material events are for the caller to apply to the material state."""
+        None); the material events are for the caller to apply to the material state.
+
+        ``quad_split(positions)``, if given, is asked for each GL_QUADS run which of its quads
+        to split along the v0-v2 diagonal (see primitives.quad_indices); None: none."""
         n = len(self.verts) // 4
         vertices = np.empty((n, STRIDE), dtype=np.float32)
         if n:
@@ -152,24 +155,16 @@ class ImmediateRecorder:
         if self.material_events and n:
             materials = self._expand_materials(n, front_material, back_material)
         edge_flags = None
-        if self.edge_idx and n:
+        if (self.edge_idx or not self.base_edge) and n:
             edge_flags = _expand(n, (1.0 if self.base_edge else 0.0,), self.edge_idx,
                                  self.edge_val, 1).reshape(n) > 0.5
-        segments = []
+        builder = P.SegmentBuilder()
         for mode, first, count in self.runs:
-            base = P.BASE[mode]
-            idx = P.run_indices(mode, first, count)
-            edges = P.polygon_edges(mode, count)
-            if edges is not None and edge_flags is not None:
-                edges = edges & edge_flags[idx.reshape(-1, 3)]
-            if segments and segments[-1][0] == base:
-                prev = segments[-1]
-                merged_edges = None
-                if base == P.GL_TRIANGLES:
-                    merged_edges = np.vstack((prev[2], edges))
-                segments[-1] = (base, np.concatenate((prev[1], idx)), merged_edges)
-            else:
-                segments.append((base, idx, edges))
+            along = None
+            if mode == P.GL_QUADS and quad_split is not None:
+                along = quad_split(vertices[first:first + count, POS])
+            builder.add(mode, count, first, edge_flags, along_02=along)
+        segments = builder.segments
         events = list(self.material_events)
         self.reset()
         return vertices, materials, segments, events
@@ -195,6 +190,24 @@ class ImmediateRecorder:
                 cur[o:o + len(value)] = value
         out[pos:] = cur
         return out
+
+    _LISTS = ("verts", "normal_ev", "color_ev", "tex_ev", "edge_idx", "edge_val",
+              "material_events")
+
+    def snapshot(self) -> dict:
+        """A copy of the pending batch, for :meth:`restore` (the lists are copied; the list
+        objects themselves stay, since the GL entry points hold their bound methods)."""
+        snap = {name: list(getattr(self, name)) for name in self._LISTS}
+        snap["runs"] = [list(r) for r in self.runs]
+        for name in ("open", "base_normal", "base_color", "base_tex", "base_edge"):
+            snap[name] = getattr(self, name)
+        return snap
+
+    def restore(self, snap: dict) -> None:
+        for name in self._LISTS + ("runs",):
+            getattr(self, name)[:] = snap[name]
+        for name in ("open", "base_normal", "base_color", "base_tex", "base_edge"):
+            setattr(self, name, snap[name])
 
     def reset(self) -> None:
         self.open = False

@@ -48,7 +48,7 @@ class Geometry:
     """A shape in glemu's vertex layout, before upload."""
 
     vertices: np.ndarray  # (n, STRIDE) float32, NaN where the attribute is inherited
-    segments: list  # (base mode, int32 indices, polygon edge flags or None), as _make_geometry
+    segments: list  # as glemu.geometry.primitives.SegmentBuilder makes them
     after: dict  # current values the shape leaves behind: "normal", "texcoord" (GL order)
 
     @property
@@ -62,7 +62,7 @@ def build(prims: list[Primitive]) -> Geometry:
     n = sum(p.count for p in prims)
     v = np.full((n, STRIDE), np.nan, dtype=np.float32)
     v[:, 3] = 1.0
-    segments: list = []
+    builder = P.SegmentBuilder()
     after: dict = {}
     first = 0
     for p in prims:
@@ -80,19 +80,9 @@ def build(prims: list[Primitive]) -> Geometry:
             if k:
                 s, t = (float(x) for x in p.texcoords[-1])
                 after["texcoord"] = (s, t, 0.0, 1.0)
-        base = P.BASE[p.mode]
-        idx = P.indices(p.mode, k) + np.int32(first)
-        edges = P.polygon_edges(p.mode, k)
-        if len(idx):
-            if segments and segments[-1][0] == base:
-                _, pidx, pedges = segments[-1]
-                if base == P.GL_TRIANGLES:
-                    edges = np.vstack((pedges, edges))
-                segments[-1] = (base, np.concatenate((pidx, idx)), edges)
-            else:
-                segments.append((base, idx.astype(np.int32), edges))
+        builder.add(p.mode, k, first)
         first += k
-    return Geometry(v, segments, after)
+    return Geometry(v, builder.segments, after)
 
 
 class Entry:
@@ -205,7 +195,8 @@ def draw(name: str, key: Hashable, generate: Callable[[], list[Primitive]],
                                                                        g.segments)))
         if after:
             ctx.compiling.items.append(("current", dict(after)))
-        return entry
+        if not ctx.compiling.executes:
+            return entry
     if RECORDER.open:
         ctx.flush()
     item = entry.item

@@ -114,6 +114,7 @@ class StaticSource(_Buffers):
         #: unindexed); filled by whoever builds the segments
         self.direct: dict[int, int] = {}
 
+
     def rewrite_vertices(self, vertices: np.ndarray) -> None:
         self.vertices = vertices
         self.vbo.write(vertices.tobytes())

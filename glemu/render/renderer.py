@@ -14,6 +14,7 @@ from glemu.geometry import primitives as P
 from glemu.render import uniforms
 from glemu.render.geometry_source import StaticSource, StreamSource, _Buffers
 from glemu.render.pipeline_state import PipelineState
+from glemu.render.pixels import PixelRenderer
 from glemu.render.programs import program_cache
 from glemu.render.shader_key import (
     ALPHA_CODES,
@@ -24,7 +25,7 @@ from glemu.render.shader_key import (
     TEX_ENV_CODES,
     ShaderKey,
 )
-from glemu.render.textures import TextureManager, is_complete
+from glemu.render.textures import TextureManager, clamp_code, is_complete
 from glemu.state import GLState
 
 GL_FLAT, GL_PHONG_WIN = 0x1D00, 0x80EA
@@ -40,7 +41,7 @@ class Renderer:
         self.state = state
         self.programs = program_cache(mgl)
         self.pipeline = PipelineState(raw)
-        self.textures = TextureManager(mgl)
+        self.textures = TextureManager(mgl, raw._get)
         self.stream = StreamSource(mgl)
         self.poly_stream = StreamSource(mgl)
         self._ubo = [mgl.buffer(reserve=size, dynamic=True) for size in
@@ -54,6 +55,7 @@ class Renderer:
         #: (content key, vertices, segments, direct) of what the stream buffers hold, or None
         self._stream_content: tuple | None = None
         self._facts: tuple | None = None  # (lighting state, its serial, light facts)
+        self.pixels = PixelRenderer(mgl, self)  # glBitmap, glDrawPixels, lit raster colour
 
     def activate(self) -> None:
         """Bind this renderer's uniform buffers (several glemu contexts can share one GL
@@ -71,7 +73,8 @@ class Renderer:
         tex = self.texture_lookup(unit.bound_2d)
         if tex is None or not is_complete(tex):
             return None, None
-        return (TEX_ENV_CODES[unit.env_mode], tex.levels[0][3]), tex
+        return (TEX_ENV_CODES[unit.env_mode], tex.levels[tex.base_level].base,
+                clamp_code(tex)), tex
 
     def _light_facts(self, lt) -> tuple:
         """The light and light-model facts of the key; cached while ``lt.serial`` (bumped by
@@ -173,6 +176,35 @@ class Renderer:
             self._ubo[2].write(uniforms.fragment_block(st))
             self._uploaded[2] = fkey
             self.uniform_uploads += 1
+
+    # -- Mesa's quad split ----------------------------------------------------------------------
+    def mesa_quad_split(self, positions: np.ndarray) -> np.ndarray | None:
+        """For a GL_QUADS run of a non-indexed draw (immediate mode, glDrawArrays) with object
+        coordinates ``positions`` (n, 4): per quad, whether Mesa splits it along v0-v2.
+
+        GL leaves the split to the implementation (section 2.6.1).  Mesa's llvmpipe splits
+        quads along v0-v2 where it rasterizes them itself: smooth shading (flat shading takes
+        its constant-interpolation path), both polygon modes GL_FILL (else its draw module's
+        unfilled stage decomposes them) and no clipping in the vertex chunk
+        (primitives.mesa_pass_through_quads).  Measured against Mesa 22.3: polygon offset,
+        two-sided lighting, culling, scissor and blending do not change the split.
+        None: the usual v1-v3 split."""
+        st = self.state
+        p = st.polygon
+        if (st.lighting.shade_model == GL_FLAT or p.mode_front != GL_FILL
+                or p.mode_back != GL_FILL):
+            return None
+        t = st.transform
+        pos = np.asarray(positions, dtype=np.float32)
+        # glm matrices list their columns: row vectors times to_list() are M · v.
+        mv = np.array(t.modelview.top.to_list(), dtype=np.float32)
+        eye = pos @ mv
+        clip = eye @ np.array(t.projection.top.to_list(), dtype=np.float32)
+        inside = np.all(np.abs(clip[:, :3]) <= clip[:, 3:4], axis=1)
+        for i, on in enumerate(t.clip_enabled):
+            if on:
+                inside &= eye @ np.asarray(t.clip_planes[i], dtype=np.float32) >= 0.0
+        return P.mesa_pass_through_quads(inside)
 
     # -- drawing -------------------------------------------------------------------------------
     def _user_cull_bits(self) -> int:
@@ -293,12 +325,21 @@ class Renderer:
                                         edges.reshape(-1).astype(np.float32))
             key, prog = self._program(pv_mat, output, faces[mode])
             prog["u_poly_state"].value = (1.0 if p.front_face == GL_CCW else 0.0, 0.0, 0.0, 0.0)
+            on = p.offset_line if mode == GL_LINE else p.offset_point
+            # units times the resolvable difference of a 24-bit depth buffer (times 2, as
+            # Mesa's draw module scales it)
+            prog["u_poly_offset"].value = (p.offset_units * 2.0 / ((1 << 24) - 1),
+                                           p.offset_factor, 1.0 if on else 0.0, 0.0)
+            vw, vh = st.transform.viewport[2:]
+            n, f = st.transform.depth_range
+            prog["u_viewport_scale"].value = (vw / 2.0, vh / 2.0, (f - n) / 2.0, (f + n) / 2.0)
             self.pipeline.apply(st, cull=None, clip_mask=key.clip_mask, base_mode=base)
             self.poly_stream.vao(prog, materials=pv_mat, edges=True, indexed=False).render(
                 P.GL_TRIANGLES, vertices=len(idx))
             self.draw_calls += 1
 
     def release(self) -> None:
+        self.pixels.release()
         self.stream.release()
         self.poly_stream.release()
         for u in self._ubo:
