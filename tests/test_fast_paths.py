@@ -317,3 +317,24 @@ def test_materials_after_a_large_batch_draw_it_first(diff):
     finally:
         IMM._MATERIAL_BATCH_MAX_VERTICES = limit
     d.assert_close(max_pixels=0, min_drawn=300)
+
+
+def test_joined_quads_split_as_mesa_splits_them(diff):
+    """Quads of several objects with a glMaterial between them: Mesa keeps collecting their
+    vertices in one chunk, and splits the chunk's quads along v0-v2 only if none of it needs
+    clipping - here the first and last objects stick out of the view, so no quad is split
+    v0-v2.  Joined into one batch, glemu decides the same way (drawn object by object, as
+    before this change, 2503 pixels differed)."""
+    def scene(gl):
+        _lit(gl)
+        for i in range(6):
+            x = -1.3 + 0.45 * i  # the first and the last quads are clipped
+            gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.2 + 0.12 * i, 0.5, 0.8 - 0.1 * i, 1.0))
+            gl.glBegin(gl.GL_QUADS)
+            for k, (dx, dy) in enumerate(((0, -0.8), (0.4, -0.8), (0.4, 0.8), (0, 0.8))):
+                n = np.array([0.8 * (k % 2) - 0.4, 0.7 * (k // 2) - 0.35, 1.0])
+                gl.glNormal3f(*(n / np.linalg.norm(n)).tolist())
+                gl.glVertex2f(x + dx, dy)
+            gl.glEnd()
+
+    diff.compare(scene).assert_close(max_pixels=0, min_drawn=1000)
