@@ -22,14 +22,18 @@ from glemu.geometry.vertices import COL, MATERIAL_STRIDE, NRM, POS, STRIDE, TEX
 _MATERIAL_OFFSETS = {"ambient": 0, "diffuse": 4, "specular": 8, "emission": 12, "shininess": 16}
 
 
-_STEP4 = np.zeros(0)  # 0, 4, 8 ... (float64): the event positions "one before each vertex"
+_STEP4: list[int] = []  # 0, 4, 8 ...: the event positions of "one event before each vertex"
 
 
-def _steps(n: int) -> np.ndarray:
-    global _STEP4
+def _one_per_vertex(events: list, n: int, k: int) -> bool:
+    """Whether the flat ``events`` (``k`` floats each, the position first) are exactly one just
+    before each of the ``n`` vertices (positions 0, 4, 8 ...): the glNormal + glVertex
+    pattern.  List slicing and comparison, in C."""
+    if len(events) != n * k or events[-k] != 4 * (n - 1):
+        return False
     if len(_STEP4) < n:
-        _STEP4 = np.arange(0, 8 * n, 4, dtype=np.float64)
-    return _STEP4[:n]
+        _STEP4[:] = range(0, 8 * n, 4)
+    return events[0::k] == _STEP4[:n]
 
 
 def _expand_into(out: np.ndarray, n: int, base: Sequence[float], events: list,
@@ -42,11 +46,10 @@ def _expand_into(out: np.ndarray, n: int, base: Sequence[float], events: list,
         out[:] = base
         return
     ev = np.fromiter(events, np.float64, len(events)).reshape(-1, width + 1)
-    at = ev[:, 0]
-    if len(at) == n and at[-1] == 4 * (n - 1) and np.array_equal(at, _steps(n)):
+    if _one_per_vertex(events, n, width + 1):
         out[:] = ev[:, 1:]  # one event just before each vertex: glNormal + glVertex
         return
-    out[:] = _expand(n, base, at, ev[:, 1:], width)
+    out[:] = _expand(n, base, ev[:, 0], ev[:, 1:], width)
 
 
 def _expand(n: int, base: Sequence[float], idx, vals, width: int) -> np.ndarray:
