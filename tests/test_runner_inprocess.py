@@ -75,7 +75,8 @@ def test_star_imports_give_pyopengls_names():
     missing = {n for n in theirs - ours if not any(p in n for p in parts)}
     assert missing == set()
     extra = ours - theirs - {"HAVE_FREEGLUT"}
-    header_only = {n for n in _constants.__all__}
+    # freeglut 3's float stroke metrics exist in libglut, not in PyOpenGL's wrapper
+    header_only = set(_constants.__all__) | {"glutStrokeWidthf", "glutStrokeLengthf"}
     assert extra <= header_only, extra - header_only
     assert "GLUT_KEY_SHIFT_L" in extra  # freeglut 3.4 sends it; PyOpenGL's table lacks it
 
@@ -181,10 +182,11 @@ def test_script_exceptions_propagate_and_state_is_reset(tmp_path):
         def display():
             glAccum(GL_LOAD, 1.0)
         """) + SIMPLE_WINDOW + "glutMainLoop()\n")
+    before = _current.ctx  # another test's context may be current in this process
     with pytest.raises(NotEmulatedError, match="glAccum"):
         run_script(str(script))
     assert not _core.STATE.initialized and not _core.STATE.windows
-    assert _current.ctx is None
+    assert _current.ctx is before  # the script's window context is gone, the caller's is back
 
 
 # --------------------------------------------------------------------------- freeglut behaviour

@@ -32,7 +32,6 @@ __all__ = [
     "GLUT_BITMAP_TIMES_ROMAN_24",
     "GLUT_STROKE_MONO_ROMAN",
     "GLUT_STROKE_ROMAN",
-    "GlutFont",
     "glutBitmapCharacter",
     "glutBitmapHeight",
     "glutBitmapLength",

@@ -55,6 +55,7 @@ def open_headless(name: str | None = None) -> Backend:
                 stacklevel=3,
             )
         _last_backend = backend
+        backend.shared = True
         _shared[key] = backend
         return backend
     raise BackendUnavailable(

@@ -29,7 +29,13 @@ class Backend(abc.ABC):
     def swap_buffers(self) -> None:
         """Present the back buffer (windowed backends); a no-op offscreen where there is none."""
 
+    #: Set by ``open_headless``: one context shared by every glemu.Context of the process,
+    #: which lives as long as the process (releasing it would break the others).
+    shared: bool = False
+
     def release(self) -> None:
+        if self.shared:
+            return
         try:
             self.ctx.release()
         except Exception:  # noqa: BLE001 - releasing a dead context must not raise
