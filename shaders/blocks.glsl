@@ -26,6 +26,7 @@ layout(std140) uniform Transform {
     mat4 u_texture_matrix;
     vec4 u_clip_plane[8];   // eye space
     vec4 u_transform_misc;  // x: GL_RESCALE_NORMAL factor, y: point size
+    vec4 u_viewport;        // window = ndc * zw + xy: x + w / 2, y + h / 2, w / 2, h / 2
 };
 
 layout(std140) uniform Lighting {

@@ -4,6 +4,7 @@
 #include "material.glsl"
 #include "lighting.glsl"
 #include "varyings.glsl"
+#include "points.glsl"
 
 in vec4 in_position;
 in vec3 in_normal;
@@ -61,6 +62,9 @@ void main() {
     vec4 eye = u_modelview * in_position;
     gl_Position = u_projection * eye;
     gl_PointSize = u_transform_misc.y;
+#if defined(POINT_SNAP) && !defined(USE_GEOMETRY)
+    gl_Position = glemu_snap_point(gl_Position, gl_PointSize);
+#endif
     vec3 P = eye.xyz / eye.w;
     v_out.eye_pos = P;
     v_out.facing = 1.0;

@@ -4,6 +4,8 @@
 // or its boundary vertices.  This program handles the faces whose mode is POLY_OUTPUT;
 // faces in GL_FILL are drawn by the ordinary path in a separate pass.
 //   POLY_OUTPUT: 1 lines, 2 points.  POLY_FACES: 1 front, 2 back, 3 both.
+#include "blocks.glsl"
+#include "points.glsl"
 #include "varyings.glsl"
 
 layout(triangles) in;
@@ -64,6 +66,9 @@ void emit(int i, int provoking, float facing) {
         gl_Position.z = (zw - u_viewport_scale.w) / u_viewport_scale.z * p.w;
     }
     gl_PointSize = gl_in[i].gl_PointSize;
+#if POLY_OUTPUT == 2
+    gl_Position = glemu_snap_point(gl_Position, gl_PointSize);
+#endif
 #if CLIP_PLANE_MASK != 0
     for (int k = 0; k < 8; ++k) gl_ClipDistance[k] = gl_in[i].gl_ClipDistance[k];
 #endif

@@ -7,6 +7,8 @@ geometry program (shaders/polygon_mode.geom), filled faces through the ordinary 
 """
 from __future__ import annotations
 
+from dataclasses import replace
+
 import moderngl
 import numpy as np
 
@@ -73,7 +75,9 @@ class Renderer:
                 clamp_code(tex)), tex
 
     def make_key(self, per_vertex_material: bool, poly_output: int = 0,
-                 poly_faces: int = 0) -> tuple[ShaderKey, object]:
+                 poly_faces: int = 0, points: bool = False) -> tuple[ShaderKey, object]:
+        """``points``: the draw rasterizes points (GL_POINTS, or glPolygonMode(GL_POINT)
+        when ``poly_output`` is 2)."""
         st = self.state
         lt = st.lighting
         tex_key, tex = self._texture_key()
@@ -117,6 +121,8 @@ class Renderer:
                 poly_output=poly_output,
                 poly_faces=poly_faces,
             )
+        if points:
+            key = replace(key, point_snap=True)
         return key, tex
 
     # -- uniforms ------------------------------------------------------------------------------
@@ -124,7 +130,7 @@ class Renderer:
         st = self.state
         t = st.transform
         tkey = (t.modelview.serial, t.projection.serial, t.texture.serial, t.clip_serial,
-                st.point.size)
+                st.point.size, t.viewport)
         if self._uploaded[0] != tkey:
             self._ubo[0].write(uniforms.transform_block(st))
             self._uploaded[0] = tkey
@@ -175,8 +181,9 @@ class Renderer:
         p = self.state.polygon
         return _FACE_BITS[p.cull_face_mode] if p.cull_face else 0
 
-    def _program(self, per_vertex_material: bool, poly_output: int = 0, poly_faces: int = 0):
-        key, tex = self.make_key(per_vertex_material, poly_output, poly_faces)
+    def _program(self, per_vertex_material: bool, poly_output: int = 0, poly_faces: int = 0,
+                 points: bool = False):
+        key, tex = self.make_key(per_vertex_material, poly_output, poly_faces, points)
         prog = self.programs.get(key)
         if tex is not None:
             self.textures.sync(tex).use(0)
@@ -220,7 +227,7 @@ class Renderer:
         if base == P.GL_TRIANGLES and user_cull == 3:
             return
         cull = _CULL_FOR_KEEP[3 & ~user_cull] if base == P.GL_TRIANGLES and user_cull else None
-        _key, prog = self._program(pv_mat)
+        _key, prog = self._program(pv_mat, points=base == P.GL_POINTS)
         self.pipeline.apply(st, cull=cull, clip_mask=_key.clip_mask, base_mode=base)
         source.vao(prog, materials=pv_mat).render(base, vertices=count, first=first)
         self.draw_calls += 1
@@ -251,7 +258,7 @@ class Renderer:
                 ex_m = materials[corner] if (materials is not None and pv_mat) else None
                 self.poly_stream.upload(ex_v, np.arange(len(corner), dtype=np.int32), ex_m,
                                         edges.reshape(-1).astype(np.float32))
-            key, prog = self._program(pv_mat, output, faces[mode])
+            key, prog = self._program(pv_mat, output, faces[mode], points=output == 2)
             prog["u_poly_state"].value = (1.0 if p.front_face == GL_CCW else 0.0, 0.0, 0.0, 0.0)
             on = p.offset_line if mode == GL_LINE else p.offset_point
             # units times the resolvable difference of a 24-bit depth buffer (times 2, as

@@ -43,6 +43,9 @@ class ShaderKey:
     poly_output: int = 0
     #: bit 0 front faces, bit 1 back faces: which faces the polygon-mode program draws.
     poly_faces: int = 0
+    #: an aliased GL_POINTS draw: the vertex stage moves each point to the centre section 3.4
+    #: gives it (shaders/points.glsl).
+    point_snap: bool = False
 
     def defines(self) -> dict[str, str]:
         d: dict[str, str] = {}
@@ -88,4 +91,6 @@ class ShaderKey:
             d["USE_GEOMETRY"] = "1"
             d["POLY_OUTPUT"] = str(self.poly_output)
             d["POLY_FACES"] = str(self.poly_faces)
+        if self.point_snap:
+            d["POINT_SNAP"] = "1"
         return d
