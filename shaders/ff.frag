@@ -1,5 +1,5 @@
 // Fragment stage: face selection for two-sided lighting, per-fragment lighting (GL_PHONG_WIN),
-// texture environment (section 3.8.13), colour sum (3.9), fog (3.10), alpha test (4.1.4).
+// polygon stipple (3.5.5), texture environment (section 3.8.13), colour sum (3.9), fog (3.10), alpha test (4.1.4).
 #if defined(TEX_CLAMP) && (TEX_CLAMP & 4) != 0
 #extension GL_ARB_texture_query_lod : enable
 #endif
@@ -117,6 +117,12 @@ Material glemu_fragment_material(bool back) {
 #endif
 
 void main() {
+#ifdef POLYGON_STIPPLE
+    // Section 3.5.5: a fragment of a filled polygon survives where the 32x32 pattern, aligned
+    // with the window's origin, has a 1 bit.
+    ivec2 sp = ivec2(gl_FragCoord.xy) & 31;
+    if (((u_stipple[sp.y >> 2][sp.y & 3] >> uint(sp.x)) & 1u) == 0u) discard;
+#endif
     bool front = glemu_front_facing();
     vec4 primary;
     vec4 secondary = vec4(0.0);

@@ -242,6 +242,28 @@ def glLineStipple(factor, pattern):
     return _call("glLineStipple", R.line_stipple, factor, pattern)
 
 
+def glPolygonStipple(mask):
+    """``mask``: the 32x32 pattern as client memory (128 bytes with the default unpack modes:
+    bytes, a uint8 array or a sequence of byte values), unpacked at the call, as glBitmap's."""
+    from glemu.commands import pixels as PX
+
+    ctx = _ctx()
+    bits = PX.unpack_bitmap(ctx, 32, 32, mask)
+    return ctx.call("glPolygonStipple", R.polygon_stipple, bits)
+
+
+def glGetPolygonStipple(mask=None):
+    """The pattern as a uint8 array (128 bytes with the default pack modes), as PyOpenGL's
+    output convention has it; a ``mask`` array passed in is filled as well."""
+    data = _ctx().call("glGetPolygonStipple", R.get_polygon_stipple, compiled=False)
+    if data is None:
+        return None
+    out = np.frombuffer(data, dtype=np.uint8).copy()
+    if mask is not None:
+        np.asarray(mask).reshape(-1).view(np.uint8)[:out.size] = out
+    return out
+
+
 def glBlendFunc(sfactor, dfactor):
     return _call("glBlendFunc", R.blend_func, sfactor, dfactor)
 

@@ -18,6 +18,7 @@ _GROUPS = [
     (int(E.GL_POINT_BIT), ("point",)),
     (int(E.GL_LINE_BIT), ("line",)),
     (int(E.GL_POLYGON_BIT), ("polygon",)),
+    (int(E.GL_POLYGON_STIPPLE_BIT), ("polygon_stipple",)),
     (int(E.GL_LIGHTING_BIT), ("lighting",)),
     (int(E.GL_FOG_BIT), ("fog",)),
     (int(E.GL_DEPTH_BUFFER_BIT), ("depth",)),

@@ -1,6 +1,8 @@
 """Rasterization, per-fragment and framebuffer commands (GL 2.1 specification, chapters 3, 4)."""
 from __future__ import annotations
 
+import numpy as np
+
 from glemu import _enums as E
 from glemu.commands.errors import check_enum, invalid_enum, invalid_value
 from glemu.error import NotEmulatedError
@@ -119,6 +121,38 @@ def line_width(ctx, width) -> None:
 def line_stipple(ctx, factor, pattern) -> None:
     ctx.state.line.stipple_factor = min(max(int(factor), 1), 256)
     ctx.state.line.stipple_pattern = int(pattern) & 0xFFFF
+
+
+def polygon_stipple(ctx, bits) -> None:
+    """glPolygonStipple (section 3.5.5): ``bits`` is the (32, 32) bool pattern, first row
+    (window row 0 mod 32) first, unpacked from client memory like a glBitmap image."""
+    rows = []
+    for row in bits:
+        v = 0
+        for x in range(32):
+            if row[x]:
+                v |= 1 << x
+        rows.append(v)
+    ctx.state.polygon_stipple.rows = tuple(rows)
+    ctx.state.fragment_serial = next_serial()
+
+
+def get_polygon_stipple(ctx) -> bytes:
+    """glGetPolygonStipple (section 6.1.6): the pattern packed as a 32x32 GL_BITMAP image into
+    client memory by the pack modes (alignment, row length, skips, GL_PACK_LSB_FIRST)."""
+    from glemu.commands.pixels import store
+
+    ps = store(ctx)
+    row_pixels = ps.pack_row_length if ps.pack_row_length > 0 else 32
+    a = ps.pack_alignment
+    row_bytes = a * -(-(-(-row_pixels // 8)) // a)
+    first = ps.pack_skip_rows * row_bytes * 8 + ps.pack_skip_pixels
+    nbits = first + 31 * row_bytes * 8 + 32
+    out = np.zeros(-(-nbits // 8) * 8, dtype=np.uint8)
+    for y, v in enumerate(ctx.state.polygon_stipple.rows):
+        o = first + y * row_bytes * 8
+        out[o:o + 32] = [(v >> x) & 1 for x in range(32)]
+    return np.packbits(out, bitorder="little" if ps.pack_lsb_first else "big").tobytes()
 
 
 def blend_func(ctx, src, dst) -> None:

@@ -75,9 +75,10 @@ class Renderer:
                 clamp_code(tex)), tex
 
     def make_key(self, per_vertex_material: bool, poly_output: int = 0,
-                 poly_faces: int = 0, points: bool = False) -> tuple[ShaderKey, object]:
+                 poly_faces: int = 0, points: bool = False,
+                 filled: bool = False) -> tuple[ShaderKey, object]:
         """``points``: the draw rasterizes points (GL_POINTS, or glPolygonMode(GL_POINT)
-        when ``poly_output`` is 2)."""
+        when ``poly_output`` is 2); ``filled``: it rasterizes filled polygons."""
         st = self.state
         lt = st.lighting
         tex_key, tex = self._texture_key()
@@ -123,6 +124,8 @@ class Renderer:
             )
         if points:
             key = replace(key, point_snap=True)
+        if filled and st.polygon.stipple:
+            key = replace(key, polygon_stipple=True)
         return key, tex
 
     # -- uniforms ------------------------------------------------------------------------------
@@ -182,8 +185,8 @@ class Renderer:
         return _FACE_BITS[p.cull_face_mode] if p.cull_face else 0
 
     def _program(self, per_vertex_material: bool, poly_output: int = 0, poly_faces: int = 0,
-                 points: bool = False):
-        key, tex = self.make_key(per_vertex_material, poly_output, poly_faces, points)
+                 points: bool = False, filled: bool = False):
+        key, tex = self.make_key(per_vertex_material, poly_output, poly_faces, points, filled)
         prog = self.programs.get(key)
         if tex is not None:
             self.textures.sync(tex).use(0)
@@ -227,7 +230,8 @@ class Renderer:
         if base == P.GL_TRIANGLES and user_cull == 3:
             return
         cull = _CULL_FOR_KEEP[3 & ~user_cull] if base == P.GL_TRIANGLES and user_cull else None
-        _key, prog = self._program(pv_mat, points=base == P.GL_POINTS)
+        _key, prog = self._program(pv_mat, points=base == P.GL_POINTS,
+                                   filled=base == P.GL_TRIANGLES)
         self.pipeline.apply(st, cull=cull, clip_mask=_key.clip_mask, base_mode=base)
         source.vao(prog, materials=pv_mat).render(base, vertices=count, first=first)
         self.draw_calls += 1
@@ -240,7 +244,7 @@ class Renderer:
         faces[p.mode_front] |= 1 & keep
         faces[p.mode_back] |= 2 & keep
         if faces[GL_FILL]:
-            key, prog = self._program(pv_mat)
+            key, prog = self._program(pv_mat, filled=True)
             self.pipeline.apply(st, cull=_CULL_FOR_KEEP[faces[GL_FILL]],
                                 clip_mask=key.clip_mask, base_mode=P.GL_TRIANGLES)
             source.vao(prog, materials=pv_mat).render(P.GL_TRIANGLES, vertices=count, first=first)

@@ -46,6 +46,8 @@ class ShaderKey:
     #: an aliased GL_POINTS draw: the vertex stage moves each point to the centre section 3.4
     #: gives it (shaders/points.glsl).
     point_snap: bool = False
+    #: a filled-polygon draw with GL_POLYGON_STIPPLE on (ff.frag discards by the pattern).
+    polygon_stipple: bool = False
 
     def defines(self) -> dict[str, str]:
         d: dict[str, str] = {}
@@ -91,6 +93,8 @@ class ShaderKey:
             d["USE_GEOMETRY"] = "1"
             d["POLY_OUTPUT"] = str(self.poly_output)
             d["POLY_FACES"] = str(self.poly_faces)
+        if self.polygon_stipple:
+            d["POLYGON_STIPPLE"] = "1"
         if self.point_snap:
             d["POINT_SNAP"] = "1"
         return d

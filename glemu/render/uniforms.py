@@ -19,7 +19,8 @@ _LIGHT = struct.Struct("28f")
 _MATERIAL = struct.Struct("20f")
 TRANSFORM_SIZE = 4 * 64 + 8 * 16 + 2 * 16
 LIGHTING_SIZE = 16 + 8 * 112 + 2 * 80
-FRAGMENT_SIZE = 5 * 16
+FRAGMENT_SIZE = 5 * 16 + 8 * 16
+_STIPPLE = struct.Struct("32I")
 
 
 def aliased_point_size(size: float) -> float:
@@ -90,4 +91,5 @@ def fragment_block(state: GLState, poly_front: int = 0, poly_back: int = 0) -> b
         _F4.pack(state.color.alpha_ref, 0.0, 0.0, 0.0),
         _F4.pack(*unit.env_color),
         _F4.pack(float(poly_front), float(poly_back), 0.0, 0.0),
+        _STIPPLE.pack(*state.polygon_stipple.rows),
     ))

@@ -16,6 +16,7 @@ from glemu.state.fragment import (
     LineState,
     PointState,
     PolygonState,
+    PolygonStippleState,
     ScissorState,
     StencilState,
 )
@@ -47,6 +48,7 @@ class GLState:
     lighting: LightingState = field(default_factory=LightingState)
     current: CurrentState = field(default_factory=CurrentState)
     polygon: PolygonState = field(default_factory=PolygonState)
+    polygon_stipple: PolygonStippleState = field(default_factory=PolygonStippleState)
     point: PointState = field(default_factory=PointState)
     line: LineState = field(default_factory=LineState)
     depth: DepthState = field(default_factory=DepthState)

@@ -30,6 +30,14 @@ class PolygonState:
 
 
 @dataclass
+class PolygonStippleState:
+    """GL_POLYGON_STIPPLE_BIT (section 3.5.5): the 32x32 pattern, ``rows[y]`` the bits of window
+    row y mod 32, bit x for column x mod 32 (the initial pattern is all ones)."""
+
+    rows: tuple[int, ...] = (0xFFFFFFFF,) * 32
+
+
+@dataclass
 class PointState:
     """GL_POINT_BIT."""
 
