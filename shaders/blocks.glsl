@@ -42,4 +42,5 @@ layout(std140) uniform Fragment {
     vec4 u_tex_env_color;
     vec4 u_polygon;         // x: front mode, y: back mode (0 fill, 1 line, 2 point); z: 1 if CCW
     uvec4 u_stipple[8];     // glPolygonStipple: row y mod 32 is u_stipple[y / 4][y % 4], bit x
+    vec4 u_line_stipple;    // glLineStipple: x pattern, y factor; z: 1 for wide lines
 };

@@ -24,6 +24,44 @@ uniform vec4 u_pixel_depth;
 in vec2 v_pixel_uv;
 #endif
 
+#ifdef LINE_STIPPLE
+flat in vec4 g_stipple;        // shaders/line_stipple.geom
+flat in float g_stipple_axis;
+
+// Section 3.5.2: whether the stipple pattern lets this fragment of a line through.  The
+// fragment belongs to the one-pixel piece of the segment in which the segment leaves the
+// fragment's diamond |x - xc| + |y - yc| < 1/2 (the diamond-exit rule), as Mesa's draw module
+// cuts stippled lines into such pieces before rasterizing them.
+bool glemu_stipple_bit(int k) {
+    int bit = ((k + int(g_stipple.w)) / int(u_line_stipple.y)) & 15;
+    return ((uint(u_line_stipple.x) >> uint(bit)) & 1u) != 0u;
+}
+
+bool glemu_line_stipple_on() {
+    bool x_major = abs(g_stipple_axis) < 1.5;
+    float s = sign(g_stipple_axis);
+    vec2 c = x_major ? gl_FragCoord.xy : gl_FragCoord.yx;   // (major, minor) of the centre
+    float m = g_stipple.z * s;                            // minor step per unit along travel
+    float q = g_stipple.y + g_stipple.z * (c.x - g_stipple.x);  // the line's minor coordinate
+    // A wide line's pieces are rasterized as wide lines of their own, whose ends Mesa places by
+    // the diamond-exit rule of their centre line: the pixel that line crosses in this row.
+    float cq = u_line_stipple.z > 0.5 ? floor(q) + 0.5 : c.y;
+    float e = q - cq;
+    float u = (0.5 - e) / (1.0 + m);
+    if (!(1.0 + m > 0.0) || e + m * u < 0.0) u = (0.5 + e) / (1.0 - m);
+    float t = s * (c.x - g_stipple.x);  // the centre's distance from the start, along travel
+    int k = max(int(floor(t + u)), 0);
+    bool on = glemu_stipple_bit(k);
+    if (e == 0.0 && t >= 1.0 && t == floor(t)) {
+        // The line runs through the centre exactly where two pieces meet: Mesa's rasterizer
+        // leaves a pixel whose centre is a piece's start or end out of that piece, so the
+        // pixel is drawn only inside a run of "on" pieces.
+        on = glemu_stipple_bit(int(t) - 1) && glemu_stipple_bit(int(t));
+    }
+    return on;
+}
+#endif
+
 bool glemu_front_facing() {
 #ifdef USE_GEOMETRY
     return v_in.facing > 0.5;
@@ -122,6 +160,9 @@ void main() {
     // with the window's origin, has a 1 bit.
     ivec2 sp = ivec2(gl_FragCoord.xy) & 31;
     if (((u_stipple[sp.y >> 2][sp.y & 3] >> uint(sp.x)) & 1u) == 0u) discard;
+#endif
+#ifdef LINE_STIPPLE
+    if (!glemu_line_stipple_on()) discard;
 #endif
     bool front = glemu_front_facing();
     vec4 primary;

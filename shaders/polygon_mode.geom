@@ -34,30 +34,14 @@ out float gl_ClipDistance[8];
 float g_zoffset = 0.0;  // window-space depth offset of the current triangle
 
 void emit(int i, int provoking, float facing) {
-    v_out.front = v_in[i].front;
-    v_out.back = v_in[i].back;
-    v_out.front2 = v_in[i].front2;
-    v_out.back2 = v_in[i].back2;
+#include "copy_varyings.glsl"
 #ifdef FLAT
     v_out.front = v_in[provoking].front;
     v_out.back = v_in[provoking].back;
     v_out.front2 = v_in[provoking].front2;
     v_out.back2 = v_in[provoking].back2;
 #endif
-    v_out.texcoord = v_in[i].texcoord;
-    v_out.fogcoord = v_in[i].fogcoord;
-    v_out.eye_pos = v_in[i].eye_pos;
-    v_out.eye_normal = v_in[i].eye_normal;
     v_out.facing = facing;
-#if defined(PHONG) && defined(PER_VERTEX_MATERIAL)
-    v_out.mat_front = v_in[i].mat_front;
-    v_out.mat_front_shininess = v_in[i].mat_front_shininess;
-#ifdef TWO_SIDE
-    v_out.mat_back = v_in[i].mat_back;
-    v_out.mat_back_shininess = v_in[i].mat_back_shininess;
-#endif
-#endif
-    gl_Position = gl_in[i].gl_Position;
     if (g_zoffset != 0.0) {
         // offset and clamp the window z, as Mesa's offset stage does per vertex
         vec4 p = gl_Position;
@@ -65,12 +49,8 @@ void emit(int i, int provoking, float facing) {
                          0.0, 1.0);
         gl_Position.z = (zw - u_viewport_scale.w) / u_viewport_scale.z * p.w;
     }
-    gl_PointSize = gl_in[i].gl_PointSize;
 #if POLY_OUTPUT == 2
     gl_Position = glemu_snap_point(gl_Position, gl_PointSize);
-#endif
-#if CLIP_PLANE_MASK != 0
-    for (int k = 0; k < 8; ++k) gl_ClipDistance[k] = gl_in[i].gl_ClipDistance[k];
 #endif
     EmitVertex();
 }

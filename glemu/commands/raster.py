@@ -116,11 +116,13 @@ def line_width(ctx, width) -> None:
     if float(width) <= 0.0:
         raise invalid_value("line width <= 0")
     ctx.state.line.width = float(width)
+    ctx.state.fragment_serial = next_serial()  # the line stipple's piece rule
 
 
 def line_stipple(ctx, factor, pattern) -> None:
     ctx.state.line.stipple_factor = min(max(int(factor), 1), 256)
     ctx.state.line.stipple_pattern = int(pattern) & 0xFFFF
+    ctx.state.fragment_serial = next_serial()
 
 
 def polygon_stipple(ctx, bits) -> None:

@@ -175,12 +175,26 @@ def polygon_edges(mode: int, n: int) -> np.ndarray | None:
     return flags
 
 
+def line_stipple_resets(mode: int, n: int) -> np.ndarray | None:
+    """For line primitives, per output segment, whether the line stipple counter restarts at
+    it (section 3.5.2: at every segment of GL_LINES, at the first one of a strip or loop)."""
+    if BASE.get(mode) != GL_LINES:
+        return None
+    count = len(indices(mode, n)) // 2
+    if mode == GL_LINES:
+        return np.ones(count, dtype=bool)
+    resets = np.zeros(count, dtype=bool)
+    resets[:1] = True
+    return resets
+
+
 class SegmentBuilder:
     """Consecutive GL primitive runs -> segments of one base type each, in order.
 
     A segment is ``(base, indices, edges)``: int32 indices of base primitives and, for
-    triangles, per-corner polygon edge flags (see :func:`polygon_edges`).  Consecutive runs of
-    one base type share a segment: one draw call, the same result as separate ones.
+    triangles, per-corner polygon edge flags (see :func:`polygon_edges`); for lines, per line,
+    whether the stipple counter restarts there (:func:`line_stipple_resets`).  Consecutive runs
+    of one base type share a segment: one draw call, the same result as separate ones.
     """
 
     def __init__(self) -> None:
@@ -198,16 +212,23 @@ class SegmentBuilder:
         else:
             local = indices(mode, count)
             edges = polygon_edges(mode, count)
+            if base == GL_LINES:
+                edges = line_stipple_resets(mode, count)
         if not len(local):
             return
         idx = remap[local].astype(np.int32) if remap is not None else local + np.int32(first)
-        if edges is not None and edge_flags is not None:
+        if base == GL_TRIANGLES and edges is not None and edge_flags is not None:
             # with ``remap`` the flags are per element of the run, else per batch vertex
             at = local if remap is not None else idx
             edges = edges & edge_flags[at.reshape(-1, 3)]
         if self.segments and self.segments[-1][0] == base:
             _, pidx, pedges = self.segments[-1]
-            merged_edges = np.vstack((pedges, edges)) if base == GL_TRIANGLES else None
+            if base == GL_TRIANGLES:
+                merged_edges = np.vstack((pedges, edges))
+            elif base == GL_LINES:
+                merged_edges = np.concatenate((pedges, edges))
+            else:
+                merged_edges = None
             self.segments[-1] = (base, np.concatenate((pidx, idx)), merged_edges)
         else:
             self.segments.append((base, np.ascontiguousarray(idx, dtype=np.int32), edges))

@@ -99,8 +99,8 @@ class Entry:
         """The item's segments with every polygon edge flagged off (glEdgeFlag(GL_FALSE) before
         the shape: section 3.5.4, polygon-mode outlines and points draw no such edge)."""
         if self.no_edges is None:
-            self.no_edges = [(b, f, c, None if e is None else np.zeros_like(e))
-                             for b, f, c, e in self.item.segments]
+            self.no_edges = [(b, f, c, e if e is None or b == 1 else np.zeros_like(e))
+                             for b, f, c, e in self.item.segments]  # 1: GL_LINES
         return self.no_edges
 
     def release(self) -> None:

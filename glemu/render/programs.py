@@ -101,6 +101,8 @@ class ProgramCache:
         gs = None
         if key.poly_output:
             gs, _ = build_source("polygon_mode.geom", defines)
+        elif key.line_stipple:
+            gs, _ = build_source("line_stipple.geom", defines)
         try:
             prog = self.ctx.program(vertex_shader=vs, fragment_shader=fs, geometry_shader=gs)
         except Exception as exc:  # moderngl.Error

@@ -12,6 +12,7 @@ from dataclasses import replace
 import moderngl
 import numpy as np
 
+from glemu.error import NotEmulatedError
 from glemu.geometry import primitives as P
 from glemu.render import uniforms
 from glemu.render.geometry_source import StaticSource, StreamSource, _Buffers
@@ -76,7 +77,7 @@ class Renderer:
 
     def make_key(self, per_vertex_material: bool, poly_output: int = 0,
                  poly_faces: int = 0, points: bool = False,
-                 filled: bool = False) -> tuple[ShaderKey, object]:
+                 filled: bool = False, stippled_lines: bool = False) -> tuple[ShaderKey, object]:
         """``points``: the draw rasterizes points (GL_POINTS, or glPolygonMode(GL_POINT)
         when ``poly_output`` is 2); ``filled``: it rasterizes filled polygons."""
         st = self.state
@@ -126,6 +127,8 @@ class Renderer:
             key = replace(key, point_snap=True)
         if filled and st.polygon.stipple:
             key = replace(key, polygon_stipple=True)
+        if stippled_lines:
+            key = replace(key, line_stipple=True)
         return key, tex
 
     # -- uniforms ------------------------------------------------------------------------------
@@ -185,8 +188,9 @@ class Renderer:
         return _FACE_BITS[p.cull_face_mode] if p.cull_face else 0
 
     def _program(self, per_vertex_material: bool, poly_output: int = 0, poly_faces: int = 0,
-                 points: bool = False, filled: bool = False):
-        key, tex = self.make_key(per_vertex_material, poly_output, poly_faces, points, filled)
+                 points: bool = False, filled: bool = False, stippled_lines: bool = False):
+        key, tex = self.make_key(per_vertex_material, poly_output, poly_faces, points, filled,
+                                 stippled_lines)
         prog = self.programs.get(key)
         if tex is not None:
             self.textures.sync(tex).use(0)
@@ -229,11 +233,57 @@ class Renderer:
             return
         if base == P.GL_TRIANGLES and user_cull == 3:
             return
+        if base == P.GL_LINES and st.line.stipple:
+            self._draw_stippled_lines(pv_mat, expand)
+            return
         cull = _CULL_FOR_KEEP[3 & ~user_cull] if base == P.GL_TRIANGLES and user_cull else None
         _key, prog = self._program(pv_mat, points=base == P.GL_POINTS,
                                    filled=base == P.GL_TRIANGLES)
         self.pipeline.apply(st, cull=cull, clip_mask=_key.clip_mask, base_mode=base)
         source.vao(prog, materials=pv_mat).render(base, vertices=count, first=first)
+        self.draw_calls += 1
+
+    def line_stipple_counters(self, vertices: np.ndarray, idx: np.ndarray,
+                              resets: np.ndarray | None) -> np.ndarray:
+        """Per line (pairs of ``idx``), the stipple counter at its first vertex (section
+        3.5.2), as Mesa's draw module counts it: ceil(max(|dx|, |dy|)) window pixels per
+        segment, from 0 at every line whose ``resets`` flag is set (GL_LINES segments, the
+        first segment of a strip or loop).  Reduced modulo 16 * the repeat factor."""
+        t = self.state.transform
+        pos = np.asarray(vertices[np.asarray(idx, dtype=np.int64), 0:4], dtype=np.float32)
+        mv = np.array(t.modelview.top.to_list(), dtype=np.float32)
+        clip = (pos @ mv) @ np.array(t.projection.top.to_list(), dtype=np.float32)
+        vx, vy, vw, vh = t.viewport
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ndc = clip[:, :2] / clip[:, 3:4]
+            win = ndc * np.array([vw / 2.0, vh / 2.0], np.float32) + np.array(
+                [vx + vw / 2.0, vy + vh / 2.0], np.float32)
+            length = np.abs(win[1::2] - win[0::2]).max(axis=1)
+        steps = np.where(np.isfinite(length), np.ceil(length), 0.0)
+        n = len(steps)
+        if resets is None or len(resets) != n:
+            resets = np.ones(n, dtype=bool)
+        resets = resets.copy()
+        resets[:1] = True
+        before = np.cumsum(steps) - steps  # pixels of the batch's earlier segments
+        run = np.cumsum(resets) - 1
+        counters = before - before[np.flatnonzero(resets)][run]
+        return np.mod(counters, 16 * self.state.line.stipple_factor).astype(np.float32)
+
+    def _draw_stippled_lines(self, pv_mat: bool, expand) -> None:
+        """GL_LINE_STIPPLE: the lines drawn unindexed, each vertex carrying its segment's
+        starting stipple counter, through shaders/line_stipple.geom."""
+        st = self.state
+        vertices, idx, materials, resets = expand()
+        corner = np.ascontiguousarray(idx, dtype=np.int64)
+        counters = self.line_stipple_counters(vertices, corner, resets)
+        ex_m = materials[corner] if (materials is not None and pv_mat) else None
+        self.poly_stream.upload(vertices[corner], np.arange(len(corner), dtype=np.int32), ex_m,
+                                np.repeat(counters, 2))
+        key, prog = self._program(pv_mat, stippled_lines=True)
+        self.pipeline.apply(st, cull=None, clip_mask=key.clip_mask, base_mode=P.GL_LINES)
+        self.poly_stream.vao(prog, materials=pv_mat, edges=True, indexed=False).render(
+            P.GL_LINES, vertices=len(corner))
         self.draw_calls += 1
 
     def _draw_polygon_modes(self, source, first, count, pv_mat, user_cull, expand) -> None:
@@ -253,6 +303,9 @@ class Renderer:
         for mode, output, base in ((GL_LINE, 1, P.GL_LINES), (GL_POINT, 2, P.GL_POINTS)):
             if not faces[mode]:
                 continue
+            if mode == GL_LINE and st.line.stipple:
+                raise NotEmulatedError("GL_LINE_STIPPLE with glPolygonMode(GL_LINE)",
+                                       "the stipple counter along polygon outlines")
             if vertices is None:
                 vertices, idx, materials, edges = expand()
                 if edges is None:

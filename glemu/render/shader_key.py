@@ -48,6 +48,8 @@ class ShaderKey:
     point_snap: bool = False
     #: a filled-polygon draw with GL_POLYGON_STIPPLE on (ff.frag discards by the pattern).
     polygon_stipple: bool = False
+    #: a GL_LINES draw with GL_LINE_STIPPLE on (shaders/line_stipple.geom, ff.frag).
+    line_stipple: bool = False
 
     def defines(self) -> dict[str, str]:
         d: dict[str, str] = {}
@@ -93,6 +95,9 @@ class ShaderKey:
             d["USE_GEOMETRY"] = "1"
             d["POLY_OUTPUT"] = str(self.poly_output)
             d["POLY_FACES"] = str(self.poly_faces)
+        if self.line_stipple:
+            d["USE_GEOMETRY"] = "1"
+            d["LINE_STIPPLE"] = "1"
         if self.polygon_stipple:
             d["POLYGON_STIPPLE"] = "1"
         if self.point_snap:

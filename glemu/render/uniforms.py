@@ -19,7 +19,7 @@ _LIGHT = struct.Struct("28f")
 _MATERIAL = struct.Struct("20f")
 TRANSFORM_SIZE = 4 * 64 + 8 * 16 + 2 * 16
 LIGHTING_SIZE = 16 + 8 * 112 + 2 * 80
-FRAGMENT_SIZE = 5 * 16 + 8 * 16
+FRAGMENT_SIZE = 5 * 16 + 8 * 16 + 16
 _STIPPLE = struct.Struct("32I")
 
 
@@ -29,6 +29,11 @@ def aliased_point_size(size: float) -> float:
     GL_ALIASED_POINT_SIZE_RANGE of 1 .. 255.  The core-profile rasterizer would otherwise
     cover the pixel centres inside a square of the unrounded size."""
     return float(min(max(math.ceil(size - 0.5), 1), 255))
+
+
+def aliased_line_width(width: float) -> float:
+    """The width of an aliased line (section 3.4.2: rounded to an integer, at least 1)."""
+    return float(max(math.floor(width + 0.5), 1))
 
 
 def transform_block(state: GLState) -> bytes:
@@ -92,4 +97,6 @@ def fragment_block(state: GLState, poly_front: int = 0, poly_back: int = 0) -> b
         _F4.pack(*unit.env_color),
         _F4.pack(float(poly_front), float(poly_back), 0.0, 0.0),
         _STIPPLE.pack(*state.polygon_stipple.rows),
+        _F4.pack(float(state.line.stipple_pattern), float(state.line.stipple_factor),
+                 1.0 if aliased_line_width(state.line.width) > 1.0 else 0.0, 0.0),
     ))
