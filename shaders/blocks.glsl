@@ -25,7 +25,7 @@ layout(std140) uniform Transform {
     mat4 u_normal_matrix;   // inverse transpose of the modelview's upper 3x3, in a mat4
     mat4 u_texture_matrix;
     vec4 u_clip_plane[8];   // eye space
-    vec4 u_transform_misc;  // x: GL_RESCALE_NORMAL factor, y: point size
+    vec4 u_transform_misc;  // x: GL_RESCALE_NORMAL factor, y: point size, z: smooth point size
     vec4 u_viewport;        // window = ndc * zw + xy: x + w / 2, y + h / 2, w / 2, h / 2
 };
 

@@ -24,6 +24,24 @@ uniform vec4 u_pixel_depth;
 in vec2 v_pixel_uv;
 #endif
 
+#ifdef POINT_SMOOTH
+// Antialiased points (GL_POINT_SMOOTH, section 3.4.2) as Mesa's llvmpipe draws them without
+// multisampling: the fragments of the size x size square (size: u_transform_misc.z) whose
+// centres lie within the circle of radius r = size / 2 survive; the alpha is multiplied by
+// Mesa's coverage term, which is (r^2 - d^2) / (r^2 - (r - 1)^2) inside the circle of radius
+// r - 1 (above 1: the alpha grows towards the centre) and 1 outside it (measured: Mesa's
+// ramp is selected the wrong way round, so the rim is not faded).  Returns the factor, or a
+// negative value for fragments outside the point.
+float glemu_smooth_point_coverage() {
+    float r = 0.5 * u_transform_misc.z;
+    vec2 off = (gl_PointCoord - 0.5) * u_transform_misc.z;
+    float d2 = dot(off, off);
+    if (d2 > r * r) return -1.0;
+    float inner = (r - 1.0) * (r - 1.0);
+    return d2 < inner ? (r * r - d2) / (r * r - inner) : 1.0;
+}
+#endif
+
 #ifdef LINE_STIPPLE
 flat in vec4 g_stipple;        // shaders/line_stipple.geom
 flat in float g_stipple_axis;
@@ -164,6 +182,10 @@ void main() {
 #ifdef LINE_STIPPLE
     if (!glemu_line_stipple_on()) discard;
 #endif
+#ifdef POINT_SMOOTH
+    float point_coverage = glemu_smooth_point_coverage();
+    if (point_coverage < 0.0) discard;
+#endif
     bool front = glemu_front_facing();
     vec4 primary;
     vec4 secondary = vec4(0.0);
@@ -219,6 +241,9 @@ void main() {
 #endif
     f = clamp(f, 0.0, 1.0);
     color.rgb = mix(u_fog_color.rgb, color.rgb, f);
+#endif
+#ifdef POINT_SMOOTH
+    color.a = clamp(color.a * point_coverage, 0.0, 1.0);
 #endif
 #if ALPHA_FUNC != 0
     // Section 4.1.4: the reference value is converted to fixed point; the fragment's alpha is

@@ -62,6 +62,9 @@ void main() {
     vec4 eye = u_modelview * in_position;
     gl_Position = u_projection * eye;
     gl_PointSize = u_transform_misc.y;
+#ifdef POINT_SMOOTH
+    gl_PointSize = u_transform_misc.z;
+#endif
 #if defined(POINT_SNAP) && !defined(USE_GEOMETRY)
     gl_Position = glemu_snap_point(gl_Position, gl_PointSize);
 #endif

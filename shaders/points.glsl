@@ -12,3 +12,4 @@ vec4 glemu_snap_point(vec4 clip, float size) {
     vec2 centre = mod(size, 2.0) == 1.0 ? floor(win) + 0.5 : floor(win + 0.5);
     return vec4((centre - u_viewport.xy) / u_viewport.zw * clip.w, clip.zw);
 }
+

@@ -86,6 +86,7 @@ CAPABILITIES: dict[int, tuple[Callable, Callable]] = {
     int(E.GL_LINE_SMOOTH): _attr("line", "smooth"),
     int(E.GL_POLYGON_STIPPLE): _attr("polygon", "stipple"),
     int(E.GL_LINE_STIPPLE): _attr("line", "stipple"),
+    int(E.GL_POINT_SMOOTH): _attr("point", "smooth"),
     int(E.GL_FOG): _attr("fog", "enabled"),
     int(E.GL_TEXTURE_2D): _unit("enabled_2d"),
     int(E.GL_MULTISAMPLE): _multisample(),
@@ -98,7 +99,7 @@ for _i in range(8):
 #: off by default); enabling one raises NotEmulatedError naming it.
 NOT_EMULATED = {
     int(getattr(E, n)): n for n in (
-        "GL_POINT_SMOOTH", "GL_POLYGON_SMOOTH",
+        "GL_POLYGON_SMOOTH",
         "GL_TEXTURE_1D", "GL_TEXTURE_3D", "GL_TEXTURE_CUBE_MAP", "GL_TEXTURE_GEN_S",
         "GL_TEXTURE_GEN_T", "GL_TEXTURE_GEN_R", "GL_TEXTURE_GEN_Q", "GL_AUTO_NORMAL",
         "GL_MAP1_COLOR_4", "GL_MAP1_INDEX", "GL_MAP1_NORMAL", "GL_MAP1_TEXTURE_COORD_1",

@@ -123,7 +123,9 @@ class Renderer:
                 poly_output=poly_output,
                 poly_faces=poly_faces,
             )
-        if points:
+        if points and st.point.smooth:
+            key = replace(key, point_smooth=True)
+        elif points:
             key = replace(key, point_snap=True)
         if filled and st.polygon.stipple:
             key = replace(key, polygon_stipple=True)
@@ -136,7 +138,7 @@ class Renderer:
         st = self.state
         t = st.transform
         tkey = (t.modelview.serial, t.projection.serial, t.texture.serial, t.clip_serial,
-                st.point.size, t.viewport)
+                st.point.size, t.viewport)  # the smooth size comes from st.point.size too
         if self._uploaded[0] != tkey:
             self._ubo[0].write(uniforms.transform_block(st))
             self._uploaded[0] = tkey

@@ -46,6 +46,8 @@ class ShaderKey:
     #: an aliased GL_POINTS draw: the vertex stage moves each point to the centre section 3.4
     #: gives it (shaders/points.glsl).
     point_snap: bool = False
+    #: a GL_POINTS draw with GL_POINT_SMOOTH on (round points, shaders/points.glsl).
+    point_smooth: bool = False
     #: a filled-polygon draw with GL_POLYGON_STIPPLE on (ff.frag discards by the pattern).
     polygon_stipple: bool = False
     #: a GL_LINES draw with GL_LINE_STIPPLE on (shaders/line_stipple.geom, ff.frag).
@@ -102,4 +104,6 @@ class ShaderKey:
             d["POLYGON_STIPPLE"] = "1"
         if self.point_snap:
             d["POINT_SNAP"] = "1"
+        if self.point_smooth:
+            d["POINT_SMOOTH"] = "1"
         return d

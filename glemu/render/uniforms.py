@@ -31,6 +31,13 @@ def aliased_point_size(size: float) -> float:
     return float(min(max(math.ceil(size - 0.5), 1), 255))
 
 
+def smooth_point_size(size: float) -> float:
+    """The diameter of an antialiased point (section 3.4.2): the size clamped to
+    GL_SMOOTH_POINT_SIZE_RANGE (1 .. 255 in Mesa), and - as Mesa's llvmpipe draws them - at
+    least 2 (measured: sizes 1 and 1.5 cover what size 2 covers)."""
+    return float(min(max(size, 2.0), 255.0))
+
+
 def aliased_line_width(width: float) -> float:
     """The width of an aliased line (section 3.4.2: rounded to an integer, at least 1)."""
     return float(max(math.floor(width + 0.5), 1))
@@ -46,7 +53,8 @@ def transform_block(state: GLState) -> bytes:
     r = math.sqrt(inv[0][2] ** 2 + inv[1][2] ** 2 + inv[2][2] ** 2)
     rescale = 1.0 / r if r > 0.0 else 1.0
     planes = b"".join(_F4.pack(*p) for p in t.clip_planes)
-    misc = _F4.pack(rescale, aliased_point_size(state.point.size), 0.0, 0.0)
+    misc = _F4.pack(rescale, aliased_point_size(state.point.size),
+                    smooth_point_size(state.point.size), 0.0)
     vx, vy, vw, vh = t.viewport
     viewport = _F4.pack(vx + vw / 2.0, vy + vh / 2.0, vw / 2.0, vh / 2.0)
     # glm's to_bytes() is column-major, as GL wants (bytes(m) would be row-major).
