@@ -25,7 +25,8 @@ layout(std140) uniform Transform {
     mat4 u_normal_matrix;   // inverse transpose of the modelview's upper 3x3, in a mat4
     mat4 u_texture_matrix;
     vec4 u_clip_plane[8];   // eye space
-    vec4 u_transform_misc;  // x: GL_RESCALE_NORMAL factor, y: point size
+    vec4 u_transform_misc;  // x: GL_RESCALE_NORMAL factor, y: point size, z: smooth point size
+    vec4 u_viewport;        // window = ndc * zw + xy: x + w / 2, y + h / 2, w / 2, h / 2
 };
 
 layout(std140) uniform Lighting {
@@ -40,4 +41,6 @@ layout(std140) uniform Fragment {
     vec4 u_alpha_ref;       // x
     vec4 u_tex_env_color;
     vec4 u_polygon;         // x: front mode, y: back mode (0 fill, 1 line, 2 point); z: 1 if CCW
+    uvec4 u_stipple[8];     // glPolygonStipple: row y mod 32 is u_stipple[y / 4][y % 4], bit x
+    vec4 u_line_stipple;    // glLineStipple: x pattern, y factor; z: 1 for wide lines
 };

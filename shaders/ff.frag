@@ -1,5 +1,5 @@
 // Fragment stage: face selection for two-sided lighting, per-fragment lighting (GL_PHONG_WIN),
-// texture environment (section 3.8.13), colour sum (3.9), fog (3.10), alpha test (4.1.4).
+// polygon stipple (3.5.5), texture environment (section 3.8.13), colour sum (3.9), fog (3.10), alpha test (4.1.4).
 #if defined(TEX_CLAMP) && (TEX_CLAMP & 4) != 0
 #extension GL_ARB_texture_query_lod : enable
 #endif
@@ -22,6 +22,62 @@ uniform sampler2D u_texture0;
 uniform sampler2D u_pixels;
 uniform vec4 u_pixel_depth;
 in vec2 v_pixel_uv;
+#endif
+
+#ifdef POINT_SMOOTH
+// Antialiased points (GL_POINT_SMOOTH, section 3.4.2) as Mesa's llvmpipe draws them without
+// multisampling: the fragments of the size x size square (size: u_transform_misc.z) whose
+// centres lie within the circle of radius r = size / 2 survive; the alpha is multiplied by
+// Mesa's coverage term, which is (r^2 - d^2) / (r^2 - (r - 1)^2) inside the circle of radius
+// r - 1 (above 1: the alpha grows towards the centre) and 1 outside it (measured: Mesa's
+// ramp is selected the wrong way round, so the rim is not faded).  Returns the factor, or a
+// negative value for fragments outside the point.
+float glemu_smooth_point_coverage() {
+    float r = 0.5 * u_transform_misc.z;
+    vec2 off = (gl_PointCoord - 0.5) * u_transform_misc.z;
+    float d2 = dot(off, off);
+    if (d2 > r * r) return -1.0;
+    float inner = (r - 1.0) * (r - 1.0);
+    return d2 < inner ? (r * r - d2) / (r * r - inner) : 1.0;
+}
+#endif
+
+#ifdef LINE_STIPPLE
+flat in vec4 g_stipple;        // shaders/line_stipple.geom
+flat in float g_stipple_axis;
+
+// Section 3.5.2: whether the stipple pattern lets this fragment of a line through.  The
+// fragment belongs to the one-pixel piece of the segment in which the segment leaves the
+// fragment's diamond |x - xc| + |y - yc| < 1/2 (the diamond-exit rule), as Mesa's draw module
+// cuts stippled lines into such pieces before rasterizing them.
+bool glemu_stipple_bit(int k) {
+    int bit = ((k + int(g_stipple.w)) / int(u_line_stipple.y)) & 15;
+    return ((uint(u_line_stipple.x) >> uint(bit)) & 1u) != 0u;
+}
+
+bool glemu_line_stipple_on() {
+    bool x_major = abs(g_stipple_axis) < 1.5;
+    float s = sign(g_stipple_axis);
+    vec2 c = x_major ? gl_FragCoord.xy : gl_FragCoord.yx;   // (major, minor) of the centre
+    float m = g_stipple.z * s;                            // minor step per unit along travel
+    float q = g_stipple.y + g_stipple.z * (c.x - g_stipple.x);  // the line's minor coordinate
+    // A wide line's pieces are rasterized as wide lines of their own, whose ends Mesa places by
+    // the diamond-exit rule of their centre line: the pixel that line crosses in this row.
+    float cq = u_line_stipple.z > 0.5 ? floor(q) + 0.5 : c.y;
+    float e = q - cq;
+    float u = (0.5 - e) / (1.0 + m);
+    if (!(1.0 + m > 0.0) || e + m * u < 0.0) u = (0.5 + e) / (1.0 - m);
+    float t = s * (c.x - g_stipple.x);  // the centre's distance from the start, along travel
+    int k = max(int(floor(t + u)), 0);
+    bool on = glemu_stipple_bit(k);
+    if (e == 0.0 && t >= 1.0 && t == floor(t)) {
+        // The line runs through the centre exactly where two pieces meet: Mesa's rasterizer
+        // leaves a pixel whose centre is a piece's start or end out of that piece, so the
+        // pixel is drawn only inside a run of "on" pieces.
+        on = glemu_stipple_bit(int(t) - 1) && glemu_stipple_bit(int(t));
+    }
+    return on;
+}
 #endif
 
 bool glemu_front_facing() {
@@ -117,6 +173,19 @@ Material glemu_fragment_material(bool back) {
 #endif
 
 void main() {
+#ifdef POLYGON_STIPPLE
+    // Section 3.5.5: a fragment of a filled polygon survives where the 32x32 pattern, aligned
+    // with the window's origin, has a 1 bit.
+    ivec2 sp = ivec2(gl_FragCoord.xy) & 31;
+    if (((u_stipple[sp.y >> 2][sp.y & 3] >> uint(sp.x)) & 1u) == 0u) discard;
+#endif
+#ifdef LINE_STIPPLE
+    if (!glemu_line_stipple_on()) discard;
+#endif
+#ifdef POINT_SMOOTH
+    float point_coverage = glemu_smooth_point_coverage();
+    if (point_coverage < 0.0) discard;
+#endif
     bool front = glemu_front_facing();
     vec4 primary;
     vec4 secondary = vec4(0.0);
@@ -172,6 +241,9 @@ void main() {
 #endif
     f = clamp(f, 0.0, 1.0);
     color.rgb = mix(u_fog_color.rgb, color.rgb, f);
+#endif
+#ifdef POINT_SMOOTH
+    color.a = clamp(color.a * point_coverage, 0.0, 1.0);
 #endif
 #if ALPHA_FUNC != 0
     // Section 4.1.4: the reference value is converted to fixed point; the fragment's alpha is

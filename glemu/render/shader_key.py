@@ -43,6 +43,15 @@ class ShaderKey:
     poly_output: int = 0
     #: bit 0 front faces, bit 1 back faces: which faces the polygon-mode program draws.
     poly_faces: int = 0
+    #: an aliased GL_POINTS draw: the vertex stage moves each point to the centre section 3.4
+    #: gives it (shaders/points.glsl).
+    point_snap: bool = False
+    #: a GL_POINTS draw with GL_POINT_SMOOTH on (round points, shaders/points.glsl).
+    point_smooth: bool = False
+    #: a filled-polygon draw with GL_POLYGON_STIPPLE on (ff.frag discards by the pattern).
+    polygon_stipple: bool = False
+    #: a GL_LINES draw with GL_LINE_STIPPLE on (shaders/line_stipple.geom, ff.frag).
+    line_stipple: bool = False
 
     def defines(self) -> dict[str, str]:
         d: dict[str, str] = {}
@@ -88,4 +97,13 @@ class ShaderKey:
             d["USE_GEOMETRY"] = "1"
             d["POLY_OUTPUT"] = str(self.poly_output)
             d["POLY_FACES"] = str(self.poly_faces)
+        if self.line_stipple:
+            d["USE_GEOMETRY"] = "1"
+            d["LINE_STIPPLE"] = "1"
+        if self.polygon_stipple:
+            d["POLYGON_STIPPLE"] = "1"
+        if self.point_snap:
+            d["POINT_SNAP"] = "1"
+        if self.point_smooth:
+            d["POINT_SMOOTH"] = "1"
         return d

@@ -17,9 +17,10 @@ _ZERO4 = (0.0, 0.0, 0.0, 0.0)
 _F4 = struct.Struct("4f")
 _LIGHT = struct.Struct("28f")
 _MATERIAL = struct.Struct("20f")
-TRANSFORM_SIZE = 4 * 64 + 8 * 16 + 16
+TRANSFORM_SIZE = 4 * 64 + 8 * 16 + 2 * 16
 LIGHTING_SIZE = 16 + 8 * 112 + 2 * 80
-FRAGMENT_SIZE = 5 * 16
+FRAGMENT_SIZE = 5 * 16 + 8 * 16 + 16
+_STIPPLE = struct.Struct("32I")
 #: Where ``u_material[2]`` starts in the Lighting block (after the model ambient and 8 lights),
 #: so that a material change can be written alone.
 MATERIALS_OFFSET = 16 + 8 * 112
@@ -33,6 +34,18 @@ def aliased_point_size(size: float) -> float:
     return float(min(max(math.ceil(size - 0.5), 1), 255))
 
 
+def smooth_point_size(size: float) -> float:
+    """The diameter of an antialiased point (section 3.4.2): the size clamped to
+    GL_SMOOTH_POINT_SIZE_RANGE (1 .. 255 in Mesa), and - as Mesa's llvmpipe draws them - at
+    least 2 (measured: sizes 1 and 1.5 cover what size 2 covers)."""
+    return float(min(max(size, 2.0), 255.0))
+
+
+def aliased_line_width(width: float) -> float:
+    """The width of an aliased line (section 3.4.2: rounded to an integer, at least 1)."""
+    return float(max(math.floor(width + 0.5), 1))
+
+
 def transform_block(state: GLState) -> bytes:
     t = state.transform
     mv = t.modelview.top
@@ -43,10 +56,13 @@ def transform_block(state: GLState) -> bytes:
     r = math.sqrt(inv[0][2] ** 2 + inv[1][2] ** 2 + inv[2][2] ** 2)
     rescale = 1.0 / r if r > 0.0 else 1.0
     planes = _plane_bytes(t)
-    misc = _F4.pack(rescale, aliased_point_size(state.point.size), 0.0, 0.0)
+    misc = _F4.pack(rescale, aliased_point_size(state.point.size),
+                    smooth_point_size(state.point.size), 0.0)
+    vx, vy, vw, vh = t.viewport
+    viewport = _F4.pack(vx + vw / 2.0, vy + vh / 2.0, vw / 2.0, vh / 2.0)
     # glm's to_bytes() is column-major, as GL wants (bytes(m) would be row-major).
     return b"".join((mv.to_bytes(), t.projection.top.to_bytes(), nm.to_bytes(),
-                     t.texture.top.to_bytes(), planes, misc))
+                     t.texture.top.to_bytes(), planes, misc, viewport))
 
 
 _planes_cache: list = [None, None, b""]  # transform state, its clip serial, the bytes
@@ -108,4 +124,7 @@ def fragment_block(state: GLState, poly_front: int = 0, poly_back: int = 0) -> b
         _F4.pack(state.color.alpha_ref, 0.0, 0.0, 0.0),
         _F4.pack(*unit.env_color),
         _F4.pack(float(poly_front), float(poly_back), 0.0, 0.0),
+        _STIPPLE.pack(*state.polygon_stipple.rows),
+        _F4.pack(float(state.line.stipple_pattern), float(state.line.stipple_factor),
+                 1.0 if aliased_line_width(state.line.width) > 1.0 else 0.0, 0.0),
     ))
