@@ -23,6 +23,7 @@ from glemu.error import GLError, NoContext
 from glemu.geometry import display_lists as DL
 from glemu.geometry.immediate import ImmediateRecorder
 from glemu.render.framebuffer import Framebuffer
+from glemu.render.feedback import SelectFeedbackState
 from glemu.render.renderer import Renderer
 from glemu.state import GLState, next_serial
 from glemu.state.lighting import Material
@@ -70,6 +71,7 @@ class Context:
         if not double_buffered:
             self.state.color.draw_buffer = self.state.color.read_buffer = 0x0404  # GL_FRONT
         self.renderer = Renderer(self.mgl, self.raw, self.state)
+        self.select_feedback = SelectFeedbackState()  # sections 5.2, 5.3
         self.renderer.texture_lookup = self.textures_get
         self.renderer.pixels.framebuffer = self.framebuffer
         self.pixel_store = PixelStoreState()
@@ -139,6 +141,8 @@ class Context:
         if not self.double_buffered:
             self.state.color.draw_buffer = self.state.color.read_buffer = 0x0404
         self.renderer.state = self.state
+        self.select_feedback = SelectFeedbackState()
+        self.renderer.capture = None
         self.renderer._uploaded = [None, None, None]
         self.renderer.pipeline.invalidate()
         for lst in self.lists.values():

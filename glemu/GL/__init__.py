@@ -13,6 +13,7 @@ from glemu.GL._immediate import *  # noqa: F401,F403
 from glemu.GL._lists import *  # noqa: F401,F403
 from glemu.GL._pixels import *  # noqa: F401,F403
 from glemu.GL._query import *  # noqa: F401,F403
+from glemu.GL._select import *  # noqa: F401,F403
 from glemu.GL._state import *  # noqa: F401,F403
 from glemu.GL._texture import *  # noqa: F401,F403
 from glemu.GL import _not_emulated

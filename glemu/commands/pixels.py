@@ -17,6 +17,7 @@ from glemu import _enums as E
 from glemu.commands.errors import GL_OUT_OF_MEMORY, invalid_enum, invalid_value
 from glemu.context import GLErrorCode
 from glemu.error import NotEmulatedError
+from glemu.render import feedback as FB
 from glemu.state.pixels import PixelStoreState
 
 F32 = np.float32
@@ -259,6 +260,8 @@ def raster_pos(ctx, x, y, z, w) -> None:
         cur.raster_color = tuple(float(c) for c in cur.color)
     cur.raster_texcoord = tuple(float(c) for c in _transform(t.texture.top, cur.texcoord))
     cur.raster_valid = True
+    if ctx.select_feedback.mode == FB.GL_SELECT:  # a raster position is a hit (section 5.2)
+        ctx.select_feedback.hit(cur.raster_position[2], cur.raster_position[2])
 
 
 def window_pos(ctx, x, y, z) -> None:
@@ -292,7 +295,10 @@ def bitmap(ctx, width, height, xorig, yorig, xmove, ymove, bits) -> None:
     if not cur.raster_valid:
         return
     rx, ry, rz, rw = cur.raster_position
-    if bits is not None and int(width) > 0 and int(height) > 0:
+    sf = ctx.select_feedback
+    if sf.mode == FB.GL_FEEDBACK:  # section 5.3; GL_SELECT: no hit (as Mesa)
+        sf.raster_token(FB.GL_BITMAP_TOKEN, cur)
+    elif sf.mode == FB.GL_RENDER and bits is not None and int(width) > 0 and int(height) > 0:
         eps = F32(0.0001)
         x0 = math.floor(F32(rx) + eps - F32(xorig))
         y0 = math.floor(F32(ry) + eps - F32(yorig))
@@ -312,6 +318,11 @@ def draw_pixels(ctx, width, height, fmt, gltype, rgba) -> None:
         raise invalid_value("glDrawPixels width or height < 0")
     check_format_type(fmt, gltype, "glDrawPixels")
     cur = ctx.state.current
+    sf = ctx.select_feedback
+    if sf.mode != FB.GL_RENDER:  # section 5.3; GL_SELECT: no hit (as Mesa)
+        if sf.mode == FB.GL_FEEDBACK and cur.raster_valid:
+            sf.raster_token(FB.GL_DRAW_PIXEL_TOKEN, cur)
+        return
     if not cur.raster_valid or int(width) == 0 or int(height) == 0:
         return
     if rgba is None:

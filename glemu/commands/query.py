@@ -159,7 +159,12 @@ def _getters() -> dict[int, Callable]:
     add("GL_INDEX_MODE", lambda c: (False,))
     add("GL_SAMPLE_BUFFERS", lambda c: (1 if fb(c).samples else 0,))
     add("GL_SAMPLES", lambda c: (fb(c).samples,))
-    add("GL_RENDER_MODE", lambda c: (int(E.GL_RENDER),))
+    add("GL_RENDER_MODE", lambda c: (c.select_feedback.mode,))
+    add("GL_NAME_STACK_DEPTH", lambda c: (len(c.select_feedback.names),))
+    add("GL_MAX_NAME_STACK_DEPTH", lambda c: (64,))
+    add("GL_SELECTION_BUFFER_SIZE", lambda c: (c.select_feedback.select_size,))
+    add("GL_FEEDBACK_BUFFER_SIZE", lambda c: (c.select_feedback.feedback_size,))
+    add("GL_FEEDBACK_BUFFER_TYPE", lambda c: (c.select_feedback.feedback_type,))
     # lists
     add("GL_LIST_BASE", lambda c: (c.state.lists.base,))
     add("GL_LIST_INDEX", lambda c: (c.compiling.name if c.compiling else 0,))

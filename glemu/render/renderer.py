@@ -52,6 +52,9 @@ class Renderer:
         self.draw_calls = 0
         self.texture_lookup = None  # set by the context: name -> TextureObject
         self.pixels = PixelRenderer(mgl, self)  # glBitmap, glDrawPixels, lit raster colour
+        #: GL_SELECT / GL_FEEDBACK render mode: a render.feedback.Capture that records the
+        #: batches instead of drawing them (set by commands/select.py), else None.
+        self.capture = None
 
     def activate(self) -> None:
         """Bind this renderer's uniform buffers (several glemu contexts can share one GL
@@ -155,6 +158,8 @@ class Renderer:
         None: the usual v1-v3 split."""
         st = self.state
         p = st.polygon
+        if self.capture is not None:  # selection / feedback: Mesa's draw module clips
+            return None
         if (st.lighting.shade_model == GL_FLAT or p.mode_front != GL_FILL
                 or p.mode_back != GL_FILL):
             return None
@@ -188,6 +193,10 @@ class Renderer:
         """Draw a batch from immediate mode or client arrays (uploaded to the stream buffers)."""
         if not segments or not len(vertices):
             return
+        if self.capture is not None:
+            for base, idx, edges in segments:
+                self.capture.record(self.state, base, vertices, idx, edges, materials)
+            return
         if len(segments) == 1:
             all_idx = segments[0][1]
         else:
@@ -203,6 +212,13 @@ class Renderer:
 
     def draw_static(self, source: StaticSource, segments: list) -> None:
         """Draw a display list's geometry: ``segments`` are (base, first, count, edges)."""
+        if self.capture is not None:
+            for base, first, count, edges in segments:
+                if count:
+                    vertices, idx, m, e = source.expanded_data(first, count, edges)
+                    self.capture.record(self.state, base, vertices, idx, e,
+                                        m if source.has_materials else None)
+            return
         for base, first, count, edges in segments:
             if count:
                 self._draw(source, base, first, count, source.has_materials,
