@@ -286,7 +286,8 @@ def test_feedback_primitives_each_type(diff, kind):
 
 
 @pytest.mark.parametrize("case", ["perspective", "clip_plane", "cull", "flat", "poly_line",
-                                  "poly_point", "depth_range"])
+                                  "poly_point", "poly_line_clipped", "poly_point_clipped",
+                                  "depth_range"])
 def test_feedback_state(diff, case):
     def fn(gl):
         _setup(gl)
@@ -323,10 +324,15 @@ def test_feedback_state(diff, case):
             gl.glDeleteLists(lst, 1)
         else:
             gl.glRenderMode(gl.GL_FEEDBACK)
-            if case == "poly_line":
+            if case.startswith("poly_line"):
                 gl.glPolygonMode(gl.GL_FRONT, gl.GL_LINE)
-            if case == "poly_point":
+            if case.startswith("poly_point"):
                 gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_POINT)
+            if case.endswith("clipped"):
+                gl.glClipPlane(gl.GL_CLIP_PLANE2, (-1.0, 0.2, 0.0, 0.5))
+                gl.glEnable(gl.GL_CLIP_PLANE2)
+                gl.glTranslatef(0.5, 0.3, 0.0)
+                gl.glScalef(1.3, 1.3, 1.0)
             if case.startswith("poly"):
                 gl.glBegin(gl.GL_POLYGON)
                 for a in np.linspace(0, 2 * np.pi, 6)[:-1]:
@@ -355,10 +361,6 @@ def test_feedback_state(diff, case):
         return
     e = mesa_query(diff, fn)
     a = glemu_query(diff, fn)
-    if case == "poly_line":
-        # Mesa marks each polygon's first outline edge GL_LINE_RESET_TOKEN (the stipple
-        # restart); glemu does not know where a primitive's triangles start
-        e = [(0x0702 if t == 0x0707 else t, v) for t, v in e]
     _assert_feedback(a, e, "GL_3D_COLOR")
     assert len(e) >= 5
 
@@ -370,6 +372,32 @@ def fn_immediate(gl):
     gl.glPassThrough(9.0)
     _primitives(gl)
     return _records(gl.glRenderMode(gl.GL_RENDER))
+
+
+def test_feedback_polygon_mode_line_resets(diff):
+    """glPolygonMode(GL_LINE) outlines: GL_LINE_RESET_TOKEN where Mesa restarts the stipple
+    (each triangle of triangles, strips and fans, each quad, each polygon), as Mesa orders
+    the edges; lines themselves never get it in Mesa."""
+    def fn(gl):
+        _setup(gl)
+        gl.glFeedbackBuffer(4096, gl.GL_2D)
+        gl.glRenderMode(gl.GL_FEEDBACK)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+        _primitives(gl)
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        v = np.array([(0, 0), (0.5, 0), (0, 0.5), (0.5, 0.5)], np.float32)
+        gl.glVertexPointer(2, gl.GL_FLOAT, 0, v)
+        gl.glDrawElements(gl.GL_TRIANGLES, 6, gl.GL_UNSIGNED_INT,
+                          np.array([0, 1, 2, 2, 1, 3], np.uint32))
+        gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+        out = _records(gl.glRenderMode(gl.GL_RENDER))
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_FILL)
+        return out
+
+    e = mesa_query(diff, fn)
+    a = glemu_query(diff, fn)
+    _assert_feedback(a, e, "GL_2D")
+    assert sum(t == 0x0707 for t, _ in e) >= 10
 
 
 def test_feedback_display_list(diff):

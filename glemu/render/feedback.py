@@ -325,7 +325,9 @@ class Capture:
                     if dp < 0:
                         t = dp / (dp - dp_prev)
                         out.append(self._interp(cur, t, prev, nd))
-                        oflags.append(False)  # the new edge along the clip plane
+                        # the new edge along the clip plane: drawn for a user clip plane
+                        # only (Mesa, after NVIDIA)
+                        oflags.append(p >= len(_FRUSTUM))
                     else:
                         t = dp_prev / (dp_prev - dp)
                         out.append(self._interp(prev, t, cur, nd))
@@ -339,10 +341,18 @@ class Capture:
         pstate = st.polygon
         cull = pstate.cull_face
         sf = self.sf
+        reset = False
         for k, tri in enumerate(tris):
+            # Mesa restarts the line stipple (GL_LINE_RESET_TOKEN on the next outline edge
+            # fed back) at each triangle, quad, polygon and clipped triangle: the ones whose
+            # v2 -> v0 edge is a boundary edge in glemu's decomposition (not so where
+            # glEdgeFlag(GL_FALSE) removed that edge: the flags arrive combined).
+            if edges is None or edges[k][2]:
+                reset = True
             verts = [rows[i] for i in tri]
             fl = list(edges[k]) if edges is not None else [True, True, True]
             clipped = any((v[4:4 + nd] < 0).any() for v in verts)
+            reset = reset or clipped  # Mesa's clipper restarts it for each clipped triangle
             poly, pflags = self._clip_polygon(verts, fl, nd)
             if poly is None:
                 continue
@@ -371,13 +381,24 @@ class Capture:
                         vals += sf.vertex_values(win[j], col[j], tex[j])
                     sf.token(GL_POLYGON_TOKEN, 3, *vals)
             elif mode == GL_LINE:
-                # Mesa's unfilled stage: edge 2 (v2 -> v0) first, then edges 0 and 1
-                for i in [n - 1] + list(range(n - 1)):
+                # Mesa's unfilled stage: edge 2 (v2 -> v0) first, then edges 0 and 1; of the
+                # fan of a clipped polygon that is p0 -> p1, p1 -> p2, ... p[n-1] -> p0
+                for i in (range(n) if clipped else (2, 0, 1)):
                     if pflags[i]:
                         j = (i + 1) % n
-                        sf.token(GL_LINE_TOKEN, *sf.vertex_values(win[i], col[i], tex[i]),
+                        token = GL_LINE_RESET_TOKEN if reset else GL_LINE_TOKEN
+                        reset = False
+                        sf.token(token, *sf.vertex_values(win[i], col[i], tex[i]),
                                  *sf.vertex_values(win[j], col[j], tex[j]))
             else:
-                for i in range(n):
+                # vertices 0, 1, 2 of each triangle whose edge they start is a boundary edge;
+                # of the fan of a clipped polygon: p1, p0, p2, ... p[n-1] (p1, p2, p0 for 3)
+                if not clipped:
+                    order = range(3)
+                elif n == 3:
+                    order = (1, 2, 0)
+                else:
+                    order = [1, 0] + list(range(2, n))
+                for i in order:
                     if pflags[i]:
                         sf.token(GL_POINT_TOKEN, *sf.vertex_values(win[i], col[i], tex[i]))
