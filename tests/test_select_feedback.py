@@ -287,7 +287,7 @@ def test_feedback_primitives_each_type(diff, kind):
 
 @pytest.mark.parametrize("case", ["perspective", "clip_plane", "cull", "flat", "poly_line",
                                   "poly_point", "poly_line_clipped", "poly_point_clipped",
-                                  "depth_range"])
+                                  "depth_range", "offset"])
 def test_feedback_state(diff, case):
     def fn(gl):
         _setup(gl)
@@ -309,6 +309,9 @@ def test_feedback_state(diff, case):
             # polygons are not interpolated and partly zero (not reproduced by glemu).
             gl.glShadeModel(gl.GL_FLAT)
             gl.glScalef(0.5, 0.5, 0.5)
+        elif case == "offset":
+            gl.glPolygonOffset(1.5, 1000.0)  # Mesa applies the factor term only here
+            gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
         elif case == "depth_range":
             gl.glDepthRange(0.2, 0.7)
             gl.glViewport(4, 8, 40, 50)
@@ -348,6 +351,7 @@ def test_feedback_state(diff, case):
         out = gl.glRenderMode(gl.GL_RENDER)
         gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_FILL)
         gl.glDepthRange(0.0, 1.0)
+        gl.glDisable(gl.GL_POLYGON_OFFSET_FILL)
         return _records(out)
 
     if case == "list":
@@ -548,6 +552,10 @@ def test_errors_like_mesa(diff):
         fbuf, sbuf = np.zeros(8, np.float32), np.zeros(8, np.uint32)
         got.append(_err(gl, lambda: gl.glFeedbackBuffer(-1, gl.GL_2D, fbuf)))
         got.append(_err(gl, lambda: gl.glSelectBuffer(-1, sbuf)))
+        gl.glSelectBuffer(0, sbuf)  # no room: entering GL_SELECT is an error, done anyway
+        got.append(_err(gl, lambda: gl.glRenderMode(gl.GL_SELECT)))
+        got.append(int(gl.glGetIntegerv(gl.GL_RENDER_MODE)))
+        got.append(len(gl.glRenderMode(gl.GL_RENDER)))
         gl.glSelectBuffer(8)
         gl.glRenderMode(gl.GL_SELECT)
         got.append(_err(gl, lambda: gl.glSelectBuffer(8)))

@@ -67,6 +67,29 @@ def mesa_quad_strip_order(tris: np.ndarray, edges: np.ndarray):
     return tris[order], edges[order]
 
 
+def _depth_slope(win: np.ndarray) -> np.ndarray:
+    """max(|dz/dx|, |dz/dy|) of triangles ``win`` (k, 3, >=3) in window coordinates, as Mesa's
+    draw module computes it for glPolygonOffset (section 3.5.5); 0 for degenerate ones."""
+    e = win[:, 0, :3] - win[:, 2, :3]
+    f = win[:, 1, :3] - win[:, 2, :3]
+    det = e[:, 0] * f[:, 1] - e[:, 1] * f[:, 0]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        a = (e[:, 1] * f[:, 2] - e[:, 2] * f[:, 1]) / det
+        b = (e[:, 2] * f[:, 0] - e[:, 0] * f[:, 2]) / det
+    return np.where(det != 0, np.maximum(np.abs(a), np.abs(b)), 0.0)
+
+
+def _offset_on(p, mode: int) -> bool:
+    return {GL_FILL: p.offset_fill, GL_LINE: p.offset_line, GL_POINT: p.offset_point}[mode]
+
+
+def _runs(mask: np.ndarray):
+    """(start, stop, value) of the runs of equal values of the bool array ``mask``."""
+    cuts = [0, *(np.flatnonzero(np.diff(mask.astype(np.int8))) + 1).tolist(), len(mask)]
+    for a, b in zip(cuts[:-1], cuts[1:]):
+        yield a, b, bool(mask[a])
+
+
 class SelectFeedbackState:
     """The render mode and the selection / feedback state of one context (section 5.2, 5.3)."""
 
@@ -122,6 +145,14 @@ class SelectFeedbackState:
             if self.feedback_count < self.feedback_size:
                 self.feedback_buffer[self.feedback_count] = v
             self.feedback_count += 1
+
+    def tokens(self, values: np.ndarray) -> None:
+        """Many values at once (as :meth:`token`), in row order."""
+        flat = np.asarray(values, dtype=np.float32).reshape(-1)
+        room = max(0, min(len(flat), self.feedback_size - self.feedback_count))
+        if room:
+            self.feedback_buffer[self.feedback_count:self.feedback_count + room] = flat[:room]
+        self.feedback_count += len(flat)
 
     def raster_token(self, token: int, cur) -> None:
         """GL_BITMAP_TOKEN / GL_DRAW_PIXEL_TOKEN and the raster position's vertex."""
@@ -249,16 +280,35 @@ class Capture:
         rows = np.concatenate([clip, dist, attrs], axis=1)
         nd = dist.shape[1]
         idx = np.asarray(idx, dtype=np.int64)
-        if base == POINTS:
-            for i in idx:
-                if (dist[i] >= 0).all():
-                    self._emit_point(st, rows[i:i + 1], nd)
+        sf = self.sf
+        if base == POINTS:  # section 2.12: a point outside is culled
+            pts = rows[idx[(dist[idx] >= 0).all(axis=1)]]
+            if not len(pts):
+                return
+            if sf.mode == GL_SELECT:
+                z = self._window(st, pts[:, :4])[:, 2]
+                sf.hit(z.min(), z.max())
+            else:
+                vals = self._values(st, pts, nd)
+                sf.tokens(np.column_stack([np.full(len(vals), GL_POINT_TOKEN), vals]))
         elif base == LINES:
-            for a, b in idx.reshape(-1, 2):
-                self._line(st, rows[a], rows[b], nd, GL_LINE_TOKEN)
+            pairs = idx.reshape(-1, 2)
+            inside = (dist[pairs] >= 0).all(axis=(1, 2))
+            for a, b, fast in _runs(inside):
+                if not fast:
+                    for i, j in pairs[a:b]:
+                        self._line(st, rows[i], rows[j], nd, GL_LINE_TOKEN)
+                    continue
+                pts = rows[pairs[a:b].reshape(-1)]
+                if sf.mode == GL_SELECT:
+                    z = self._window(st, pts[:, :4])[:, 2]
+                    sf.hit(z.min(), z.max())
+                else:
+                    vals = self._values(st, pts, nd).reshape(b - a, -1)
+                    sf.tokens(np.column_stack([np.full(b - a, GL_LINE_TOKEN), vals]))
         else:
             tris = idx.reshape(-1, 3)
-            if edges is not None and self.sf.mode == GL_FEEDBACK:
+            if edges is not None and sf.mode == GL_FEEDBACK:
                 tris, edges = mesa_quad_strip_order(tris, edges)
             self._triangles(st, rows, tris, edges, nd)
 
@@ -268,13 +318,22 @@ class Capture:
         col = pts[:, 12 + nd:16 + nd] if back else pts[:, 4 + nd:8 + nd]
         return self._window(st, clip), col, pts[:, 8 + nd:12 + nd]
 
-    def _emit_point(self, st, pts, nd, token=GL_POINT_TOKEN) -> None:
+    def _values(self, st, pts: np.ndarray, nd: int, back: np.ndarray | None = None):
+        """Feedback values (k, values per vertex) of the vertices ``pts`` (rows); ``back``:
+        per vertex, whether to take the back colour."""
         win, col, tex = self._split(st, pts, nd)
-        sf = self.sf
-        if sf.mode == GL_SELECT:
-            sf.hit(win[0, 2], win[0, 2])
-            return
-        sf.token(token, *sf.vertex_values(win[0], col[0], tex[0]))
+        if back is not None and back.any():
+            col = np.where(back[:, None], pts[:, 12 + nd:16 + nd], col)
+        t = self.sf.feedback_type
+        if t == GL_2D:
+            return win[:, :2]
+        if t == GL_3D:
+            return win[:, :3]
+        if t == GL_3D_COLOR:
+            return np.concatenate([win[:, :3], col], axis=1)
+        if t == GL_3D_COLOR_TEXTURE:
+            return np.concatenate([win[:, :3], col, tex], axis=1)
+        return np.concatenate([win, col, tex], axis=1)
 
     def _line(self, st, a: np.ndarray, b: np.ndarray, nd: int, token: int) -> None:
         """Clip segment a-b (rows) as Mesa's draw module does, then record it."""
@@ -338,6 +397,61 @@ class Capture:
         return poly, flags
 
     def _triangles(self, st, rows, tris, edges, nd) -> None:
+        """Unclipped filled triangles in vectorised blocks, the others one by one."""
+        sf = self.sf
+        p = st.polygon
+        fast = ~(rows[tris][:, :, 4:4 + nd] < 0).any(axis=(1, 2))
+        if sf.mode == GL_FEEDBACK and (p.mode_front != GL_FILL or p.mode_back != GL_FILL):
+            fast[:] = False  # outlines and vertices: one by one (edge order, resets)
+        for a, b, is_fast in _runs(fast):
+            if is_fast:
+                self._triangle_block(st, rows[tris[a:b]], nd)
+            else:
+                self._triangles_one_by_one(st, rows, tris[a:b],
+                                           edges[a:b] if edges is not None else None, nd)
+
+    def _triangle_block(self, st, corners: np.ndarray, nd: int) -> None:
+        """Triangles (k, 3, row) inside every clip plane: cull, then hits or POLYGON tokens."""
+        p = st.polygon
+        sf = self.sf
+        k = len(corners)
+        win = self._window(st, corners.reshape(-1, corners.shape[2])[:, :4]).reshape(k, 3, 4)
+        x, y = win[:, :, 0], win[:, :, 1]
+        area2 = (x[:, 1] - x[:, 0]) * (y[:, 2] - y[:, 0]) - (x[:, 2] - x[:, 0]) * (y[:, 1] - y[:, 0])
+        front = (area2 > 0) == (p.front_face == GL_CCW)
+        keep = np.ones(k, dtype=bool)
+        if p.cull_face:
+            m = p.cull_face_mode
+            keep = (area2 != 0) & (m != GL_FRONT_AND_BACK) & ((m == GL_FRONT) != front)
+        if not keep.any():
+            return
+        # glPolygonOffset moves fed-back and selected depths too (Mesa: by factor times the
+        # slope; its units term is 0 there)
+        mode = np.where(front, p.mode_front, p.mode_back)
+        on = np.array([_offset_on(p, int(md)) for md in mode]) if (
+            p.offset_fill or p.offset_line or p.offset_point) else None
+        if on is not None and on.any():
+            dz = np.where(on, _depth_slope(win) * p.offset_factor, 0.0)
+            win[:, :, 2] += dz[:, None]
+            offset_z = win[:, :, 2]
+        else:
+            offset_z = None
+        if sf.mode == GL_SELECT:
+            z = win[keep][:, :, 2]
+            sf.hit(z.min(), z.max())
+            return
+        back = None
+        if st.lighting.enabled and st.lighting.two_side:
+            back = np.repeat(~front[keep], 3)
+        kept = corners[keep]
+        vals = self._values(st, kept.reshape(-1, kept.shape[2]), nd, back)
+        if offset_z is not None and self.sf.feedback_type != GL_2D:
+            vals[:, 2] = offset_z[keep].reshape(-1)
+        vals = vals.reshape(len(kept), -1)
+        n = len(kept)
+        sf.tokens(np.column_stack([np.full(n, GL_POLYGON_TOKEN), np.full(n, 3), vals]))
+
+    def _triangles_one_by_one(self, st, rows, tris, edges, nd) -> None:
         pstate = st.polygon
         cull = pstate.cull_face
         sf = self.sf
@@ -368,6 +482,11 @@ class Capture:
             mode = pstate.mode_front if front else pstate.mode_back
             if not front and st.lighting.enabled and st.lighting.two_side:
                 win, col, tex = self._split(st, pts, nd, back=True)
+            if _offset_on(pstate, mode) and pstate.offset_factor != 0.0:
+                # the fan's triangles are coplanar: one slope for the clipped polygon
+                win = win.copy()
+                win[:, 2] += _depth_slope(win[None, [1, 2, 0] if clipped else [0, 1, 2]])[0] \
+                    * pstate.offset_factor
             if sf.mode == GL_SELECT:
                 sf.hit(win[:, 2].min(), win[:, 2].max())
                 continue
