@@ -170,6 +170,11 @@ def test_select_culling_polygon_mode_and_lists(diff):
         gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
         gl.glCallList(lst)
         gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_FILL)
+        gl.glLoadName(4)
+        gl.glPolygonOffset(4.0, 0.0)  # moves the hit depths too
+        gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
+        gl.glCallList(lst)
+        gl.glDisable(gl.GL_POLYGON_OFFSET_FILL)
         records = gl.glRenderMode(gl.GL_RENDER)
         gl.glDeleteLists(lst, 1)
         return _hits(records)
@@ -177,7 +182,8 @@ def test_select_culling_polygon_mode_and_lists(diff):
     e = mesa_query(diff, fn)
     a = glemu_query(diff, fn)
     _assert_hits(a, e)
-    assert [r[0] for r in e] == [[2], [3]]
+    assert [r[0] for r in e] == [[2], [3], [4]]
+    assert e[2][1] > e[1][1] + 1e-3  # the offset did move the depths
 
 
 def test_select_draws_nothing(diff):
@@ -510,6 +516,8 @@ def test_raster_position_bitmap_draw_pixels(diff):
         gl.glBitmap(0, 0, 0, 0, 1, 1, None)
         gl.glLoadName(7)
         gl.glRasterPos3f(2, 0.2, 0.5)  # outside
+        gl.glLoadName(8)
+        gl.glWindowPos3f(3, 4, 0.25)
         hits = _hits(gl.glRenderMode(gl.GL_RENDER))
         gl.glFeedbackBuffer(256, gl.GL_4D_COLOR_TEXTURE)
         gl.glRenderMode(gl.GL_FEEDBACK)
@@ -526,7 +534,7 @@ def test_raster_position_bitmap_draw_pixels(diff):
     e = mesa_query(diff, fn)
     a = glemu_query(diff, fn)
     _assert_hits(a[0], e[0])
-    assert [h[0] for h in e[0]] == [[5]]
+    assert [h[0] for h in e[0]] == [[5], [8]]
     _assert_feedback(a[1], e[1], "GL_4D_COLOR_TEXTURE")
     assert [t for t, _ in e[1]] == [0x0704, 0x0705]
 

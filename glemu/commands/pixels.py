@@ -277,6 +277,8 @@ def window_pos(ctx, x, y, z) -> None:
     cur.raster_color = tuple(float(c) for c in cur.color)
     cur.raster_texcoord = tuple(float(c) for c in cur.texcoord)
     cur.raster_valid = True
+    if ctx.select_feedback.mode == FB.GL_SELECT:  # a hit, as glRasterPos (Mesa)
+        ctx.select_feedback.hit(cur.raster_position[2], cur.raster_position[2])
 
 
 # -- pixel rectangles --------------------------------------------------------------------------
