@@ -4,11 +4,11 @@ The same ``fn(gl)`` runs on Mesa (PyOpenGL, whose glSelectBuffer / glFeedbackBuf
 glRenderMode wrappers return the buffers and the parsed records) and on glemu.
 
 Tolerances: glemu transforms and clips in float64, Mesa's draw module in float32, so window
-coordinates agree to float32 rounding of values up to 64: 1e-4 (position), colours and
-texture coordinates to 1e-5.  Selection depths are window z in [0, 1] scaled to 2^32 - 1;
-float32 rounding of z (about 6e-8 relative) allows hit depths to differ by 2e-6 (as floats,
-near / far; that is about 8600 units of the stored integers).  Names, hit counts, token
-sequences and vertex counts must be equal.
+coordinates agree to float32 rounding: 5e-5 pixels allowed (measured: at most 3.8e-6),
+colours and texture coordinates 1e-5 (measured: 6e-8).  Selection depths are window z in
+[0, 1] scaled to 2^32 - 1 in float32: hit depths may differ by 5e-7 as floats (about 8
+float32 steps near 1, 2150 units of the stored integers; measured: 6e-8, one step, 256
+units).  Names, hit counts, token sequences and vertex counts must be equal.
 """
 from __future__ import annotations
 
@@ -21,7 +21,7 @@ from core_support import glemu_query, mesa_query
 from glemu.error import GLError
 
 GL_ERRORS = (GLError, OpenGL.error.GLError)
-Z_TOL = 2e-6
+Z_TOL = 5e-7
 
 
 def _setup(gl, ortho=True):
@@ -234,7 +234,7 @@ def _assert_feedback(a, e, kind):
     for (_, av), (_, ev) in zip(a, e):
         av, ev = np.array(av), np.array(ev)
         assert av.shape == ev.shape
-        np.testing.assert_allclose(av[:, :npos], ev[:, :npos], atol=1e-4)
+        np.testing.assert_allclose(av[:, :npos], ev[:, :npos], atol=5e-5)
         np.testing.assert_allclose(av[:, npos:], ev[:, npos:], atol=1e-5)
 
 
@@ -417,8 +417,8 @@ def test_feedback_display_list(diff):
 @pytest.mark.parametrize("variant", ["lights", "two_side", "color_material", "vertex_material"])
 def test_feedback_lit_colours(diff, variant):
     """Feedback colours are the lit ones (section 5.3): glemu reads them back from its vertex
-    shader through transform feedback.  Tolerance 1e-4 per channel: Mesa evaluates the
-    lighting equation in float32 too, in another order (pow, normalisation)."""
+    shader through transform feedback.  Tolerance 1e-5 per channel (measured: 7e-7): both
+    evaluate the lighting equation in float32, in different orders (pow, normalisation)."""
     def fn(gl, glu):
         _setup(gl)
         gl.glMatrixMode(gl.GL_PROJECTION)
@@ -467,8 +467,8 @@ def test_feedback_lit_colours(diff, variant):
     assert [t for t, _ in a] == [t for t, _ in e]
     av = np.concatenate([np.array(v) for _, v in a])
     ev = np.concatenate([np.array(v) for _, v in e])
-    np.testing.assert_allclose(av[:, :3], ev[:, :3], atol=1e-4)
-    np.testing.assert_allclose(av[:, 3:], ev[:, 3:], atol=1e-4)
+    np.testing.assert_allclose(av[:, :3], ev[:, :3], atol=5e-5)
+    np.testing.assert_allclose(av[:, 3:], ev[:, 3:], atol=1e-5)
     assert len(np.unique(ev[:, 3:].round(3), axis=0)) > 10  # really lit: many colours
 
 
