@@ -22,8 +22,8 @@ from glemu.backends.rawgl import RawGL
 from glemu.error import GLError, NoContext
 from glemu.geometry import display_lists as DL
 from glemu.geometry.immediate import ImmediateRecorder
-from glemu.render.framebuffer import Framebuffer
 from glemu.render.feedback import SelectFeedbackState
+from glemu.render.framebuffer import Framebuffer
 from glemu.render.renderer import Renderer
 from glemu.state import GLState, next_serial
 from glemu.state.lighting import Material
