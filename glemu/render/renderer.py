@@ -59,6 +59,9 @@ class Renderer:
         self._stream_content: tuple | None = None
         self._facts: tuple | None = None  # (lighting state, its serial, light facts)
         self.pixels = PixelRenderer(mgl, self)  # glBitmap, glDrawPixels, lit raster colour
+        #: GL_SELECT / GL_FEEDBACK render mode: a render.feedback.Capture that records the
+        #: batches instead of drawing them (set by commands/select.py), else None.
+        self.capture = None
 
     def activate(self) -> None:
         """Bind this renderer's uniform buffers (several glemu contexts can share one GL
@@ -207,6 +210,8 @@ class Renderer:
         None: the usual v1-v3 split."""
         st = self.state
         p = st.polygon
+        if self.capture is not None:  # selection / feedback: Mesa's draw module clips
+            return None
         if (st.lighting.shade_model == GL_FLAT or p.mode_front != GL_FILL
                 or p.mode_back != GL_FILL):
             return None
@@ -248,6 +253,10 @@ class Renderer:
         self._stream_content = None
         if not segments or not len(vertices):
             return
+        if self.capture is not None:  # glRenderMode(GL_SELECT / GL_FEEDBACK): no drawing
+            for base, idx, edges in segments:
+                self.capture.record(self.state, base, vertices, idx, edges, materials)
+            return
         # Segments that are a contiguous run of the vertices (P.identity) are drawn unindexed;
         # only the others' indices go to the index buffer.
         direct = [P.identity_first(s[1]) for s in segments]
@@ -266,7 +275,7 @@ class Renderer:
         """Draw the last dynamic batch again from the stream buffers, without uploading it, if
         it was uploaded with ``content_key`` and nothing has been uploaded since; else False."""
         held = self._stream_content
-        if held is None or held[0] != content_key:
+        if held is None or held[0] != content_key or self.capture is not None:
             return False
         _key, vertices, segments, direct = held
         self._draw_stream(vertices, None, segments, direct)
@@ -285,6 +294,13 @@ class Renderer:
 
     def draw_static(self, source: StaticSource, segments: list) -> None:
         """Draw a display list's geometry: ``segments`` are (base, first, count, edges)."""
+        if self.capture is not None:
+            for base, first, count, edges in segments:
+                if count:
+                    vertices, idx, m, e = source.expanded_data(first, count, edges)
+                    self.capture.record(self.state, base, vertices, idx, e,
+                                        m if source.has_materials else None)
+            return
         for base, first, count, edges in segments:
             if count:
                 self._draw(source, base, first, count, source.has_materials,
