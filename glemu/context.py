@@ -53,7 +53,8 @@ class Context:
 
     def __init__(self, width: int = 256, height: int = 256, *, backend: Backend | str | None = None,
                  alpha: bool = True, depth: bool = True, stencil: bool = True, samples: int = 0,
-                 double_buffered: bool = True, depth_bits: int = 24) -> None:
+                 double_buffered: bool = True, depth_bits: int = 24,
+                 accum: bool = False) -> None:
         if backend is None or isinstance(backend, str):
             backend = open_headless(backend)
         self.backend = backend
@@ -62,7 +63,7 @@ class Context:
         self.raw = RawGL(backend.get_proc_address)
         self.framebuffer = Framebuffer(self.mgl, self.raw, width, height, alpha=alpha,
                                        depth=depth, stencil=stencil, samples=samples,
-                                       depth_bits=depth_bits)
+                                       depth_bits=depth_bits, accum=accum)
         self.double_buffered = double_buffered
         self.state = GLState()
         self.state.transform.viewport = (0, 0, int(width), int(height))

@@ -86,16 +86,16 @@ def test_script_exception_exits_1_with_its_own_traceback(tmp_path):
 
 
 def test_not_emulated_names_the_function_and_the_call(tmp_path):
-    script = _script(tmp_path, "accum.py", """\
+    script = _script(tmp_path, "evaluators.py", """\
         def display():
             glClear(GL_COLOR_BUFFER_BIT)
-            glAccum(GL_LOAD, 0.5)
+            glEvalMesh1(GL_LINE, 0, 10)
             glutSwapBuffers()
         """, WINDOW + "glutMainLoop()\n")
     proc = glemu_run(["--headless", str(script)])
     assert proc.returncode == 1
     last = proc.stderr.strip().splitlines()[-1]
-    assert "glAccum is not emulated by glemu" in last
+    assert "glEvalMesh1 is not emulated by glemu" in last
     assert f"{script}:6 (in display)" in last
 
 

@@ -180,10 +180,10 @@ def test_script_exceptions_propagate_and_state_is_reset(tmp_path):
 
     script = write_script(tmp_path, "s.py", HEADER + textwrap.dedent("""\
         def display():
-            glAccum(GL_LOAD, 1.0)
+            glEvalMesh1(GL_LINE, 0, 10)
         """) + SIMPLE_WINDOW + "glutMainLoop()\n")
     before = _current.ctx  # another test's context may be current in this process
-    with pytest.raises(NotEmulatedError, match="glAccum"):
+    with pytest.raises(NotEmulatedError, match="glEvalMesh1"):
         run_script(str(script))
     assert not _core.STATE.initialized and not _core.STATE.windows
     assert _current.ctx is before  # the script's window context is gone, the caller's is back

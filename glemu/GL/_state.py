@@ -202,6 +202,10 @@ def glClearAccum(r, g, b, a):
     return _call("glClearAccum", R.clear_accum, r, g, b, a)
 
 
+def glAccum(op, value):
+    return _call("glAccum", R.accum, op, value)
+
+
 def glDepthFunc(func):
     return _call("glDepthFunc", R.depth_func, func)
 

@@ -14,6 +14,7 @@ from glemu import _enums as E
 from glemu import extensions as X
 from glemu.commands import enable as EN
 from glemu.commands.errors import invalid_enum
+from glemu.render.accum import ACCUM_BITS
 from glemu.state import transform as TS
 
 GL = E
@@ -151,7 +152,10 @@ def _getters() -> dict[int, Callable]:
     add("GL_DEPTH_BITS", lambda c: (fb(c).depth_bits,))
     add("GL_STENCIL_BITS", lambda c: (8 if fb(c).stencil else 0,))
     for name in ("GL_ACCUM_RED_BITS", "GL_ACCUM_GREEN_BITS", "GL_ACCUM_BLUE_BITS",
-                 "GL_ACCUM_ALPHA_BITS", "GL_INDEX_BITS", "GL_AUX_BUFFERS"):
+                 "GL_ACCUM_ALPHA_BITS"):
+        add(name, lambda c: (ACCUM_BITS if fb(c).accum is not None else 0,))
+    add("GL_ACCUM_CLEAR_VALUE", lambda c: c.state.accum.clear)
+    for name in ("GL_INDEX_BITS", "GL_AUX_BUFFERS"):
         add(name, lambda c: (0,))
     add("GL_DOUBLEBUFFER", lambda c: (c.double_buffered,))
     add("GL_STEREO", lambda c: (False,))
@@ -222,7 +226,7 @@ MATRIX_PNAMES = {int(getattr(E, n)) for n in (
 #: pnames whose values are colours (integer queries map them as section 6.1.2 says).
 COLOR_PNAMES = {int(getattr(E, n)) for n in (
     "GL_CURRENT_COLOR", "GL_CURRENT_RASTER_COLOR", "GL_LIGHT_MODEL_AMBIENT", "GL_COLOR_CLEAR_VALUE",
-    "GL_FOG_COLOR", "GL_BLEND_COLOR", "GL_DEPTH_CLEAR_VALUE", "GL_ALPHA_TEST_REF",
+    "GL_ACCUM_CLEAR_VALUE", "GL_FOG_COLOR", "GL_BLEND_COLOR", "GL_DEPTH_CLEAR_VALUE", "GL_ALPHA_TEST_REF",
     "GL_CURRENT_NORMAL", "GL_DEPTH_RANGE")}
 
 

@@ -2,8 +2,9 @@
 from __future__ import annotations
 
 from glemu import _enums as E
-from glemu.commands.errors import check_enum, invalid_enum, invalid_value
+from glemu.commands.errors import check_enum, invalid_enum, invalid_operation, invalid_value
 from glemu.error import NotEmulatedError
+from glemu.render import accum as ACC
 from glemu.state import next_serial
 
 _FUNCS = {int(getattr(E, n)) for n in ("GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL",
@@ -51,6 +52,10 @@ def clear(ctx, mask: int) -> None:
     if bits:
         ctx.renderer.pipeline.apply_clear(ctx.state)
         ctx.raw.glClear(bits)
+    if mask & int(E.GL_ACCUM_BUFFER_BIT) and fb.accum is not None:
+        # Section 4.2.3: the accumulation buffer is cleared within the scissor box too.
+        fb.accum.clear(ctx.state.accum.clear, _accum_box(ctx))
+        _after_accum(ctx)
 
 
 def clear_color(ctx, r, g, b, a) -> None:
@@ -66,7 +71,43 @@ def clear_stencil(ctx, s) -> None:
 
 
 def clear_accum(ctx, r, g, b, a) -> None:
-    raise NotEmulatedError("glClearAccum", "glemu has no accumulation buffer")
+    """glClearAccum (section 4.2.3): each value clamped to [-1, 1]."""
+    ctx.state.accum.clear = tuple(min(max(float(v), -1.0), 1.0) for v in (r, g, b, a))
+
+
+_ACCUM_OPS = {int(E.GL_ACCUM), int(E.GL_LOAD), int(E.GL_RETURN), int(E.GL_MULT), int(E.GL_ADD)}
+
+
+def _accum_box(ctx) -> tuple[int, int, int, int]:
+    """The window rectangle glAccum and glClear change: the framebuffer, within the scissor
+    box when the scissor test is enabled."""
+    w, h = ctx.framebuffer.size
+    sc = ctx.state.scissor
+    if not sc.test:
+        return (0, 0, w, h)
+    x, y, sw, sh = sc.box
+    x0, y0 = max(x, 0), max(y, 0)
+    x1, y1 = min(x + sw, w), min(y + sh, h)
+    return (x0, y0, max(x1 - x0, 0), max(y1 - y0, 0))
+
+
+def _after_accum(ctx) -> None:
+    ctx.framebuffer.bind()
+    ctx.renderer.pipeline.invalidate()
+
+
+def accum(ctx, op, value) -> None:
+    """glAccum (section 4.2.4) on the accumulation buffer (glemu.render.accum): GL_ACCUM and
+    GL_LOAD read the read buffer's colours, GL_RETURN writes the draw buffer through the colour
+    mask; all limited by the scissor box.  Without an accumulation buffer INVALID_OPERATION."""
+    o = check_enum(op, _ACCUM_OPS, "glAccum op")
+    fb = ctx.framebuffer
+    if fb.accum is None:
+        raise invalid_operation("glAccum without an accumulation buffer")
+    draw = ctx.state.color.draw_buffer != int(E.GL_NONE)
+    fb.accum.operate(o, float(value), _accum_box(ctx), read_fbo=fb.resolve(),
+                     draw_fbo=fb.draw_fbo, color_mask=ctx.state.color.color_mask, draw=draw)
+    _after_accum(ctx)
 
 
 def depth_func(ctx, func) -> None:

@@ -3,7 +3,8 @@
 Colour RGBA8 (RGB8 without alpha bits: alpha then reads back as 1), depth 24 and stencil 8 when
 asked for (depth 32 without stencil when ``depth_bits=32``: what Mesa's GLX visuals give a GLUT
 window with GLUT_DEPTH and no GLUT_STENCIL), optionally multisampled (resolved by a blit before
-reading).  Built from raw GL renderbuffers, because moderngl has no packed depth-stencil renderbuffer, then wrapped by
+reading), and an accumulation buffer when asked (glemu.render.accum).  Built from raw GL
+renderbuffers, because moderngl has no packed depth-stencil renderbuffer, then wrapped by
 moderngl's ``detect_framebuffer``.
 """
 from __future__ import annotations
@@ -14,6 +15,7 @@ import moderngl
 import numpy as np
 
 from glemu.backends.rawgl import RawGL
+from glemu.render.accum import AccumBuffer
 
 GL_FRAMEBUFFER, GL_RENDERBUFFER = 0x8D40, 0x8D41
 GL_READ_FRAMEBUFFER, GL_DRAW_FRAMEBUFFER = 0x8CA8, 0x8CA9
@@ -32,7 +34,7 @@ class Framebuffer:
 
     def __init__(self, mgl: moderngl.Context, raw: RawGL, width: int, height: int, *,
                  alpha: bool = True, depth: bool = True, stencil: bool = True,
-                 samples: int = 0, depth_bits: int = 24) -> None:
+                 samples: int = 0, depth_bits: int = 24, accum: bool = False) -> None:
         self.mgl, self.raw = mgl, raw
         if depth_bits not in (24, 32):
             raise ValueError(f"depth_bits must be 24 or 32, got {depth_bits}")
@@ -45,6 +47,9 @@ class Framebuffer:
         self._fbos: list[int] = []
         self.draw_fbo = self._make(self.samples)
         self.resolve_fbo = self._make(0, depth_stencil=False) if self.samples else self.draw_fbo
+        #: The accumulation buffer (section 4.2.4), or None.
+        self.accum = AccumBuffer(mgl, raw, self.width, self.height) if accum else None
+        self.bind()
 
     @property
     def size(self) -> tuple[int, int]:
@@ -119,6 +124,9 @@ class Framebuffer:
 
     def release(self) -> None:
         raw = self.raw
+        if self.accum is not None:
+            self.accum.release()
+            self.accum = None
         if self._fbos:
             arr = (ctypes.c_uint * len(self._fbos))(*self._fbos)
             raw.glDeleteFramebuffers(len(self._fbos), arr)

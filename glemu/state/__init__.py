@@ -42,6 +42,13 @@ class ListState:
 
 
 @dataclass
+class AccumState:
+    """GL_ACCUM_BUFFER_BIT: the accumulation buffer's clear value, each in [-1, 1]."""
+
+    clear: tuple = (0.0, 0.0, 0.0, 0.0)
+
+
+@dataclass
 class GLState:
     transform: TransformState = field(default_factory=TransformState)
     lighting: LightingState = field(default_factory=LightingState)
@@ -58,6 +65,7 @@ class GLState:
     pixel: PixelState = field(default_factory=PixelState)
     hints: HintState = field(default_factory=HintState)
     lists: ListState = field(default_factory=ListState)
+    accum: AccumState = field(default_factory=AccumState)
     multisample: bool = True
     #: Bumped whenever per-fragment state changes (fog, alpha reference, env colour ...).
     fragment_serial: int = 0
