@@ -186,7 +186,7 @@ def _reference_with_args(xvfb, script, args):
 
 # --------------------------------------------------------------------------- what GLUT reports
 
-@pytest.mark.parametrize("mode", [0, 2, 18, 58, 146])
+@pytest.mark.parametrize("mode", [0, 2, 6, 18, 22, 58, 146])  # 6, 22: GLUT_ACCUM
 def test_glut_reports_what_freeglut_reports(xvfb, mode, capsys, tmp_path):
     script = SCRIPTS / "glut_probe.py"
     proc = subprocess.run([sys.executable, str(WRAPPER), str(script), "3",

@@ -317,6 +317,7 @@ def framebuffer_kwargs(mode: int) -> dict:
         "depth_bits": 24 if stencil else 32,
         "samples": STATE.samples if mode & K.GLUT_MULTISAMPLE else 0,
         "double_buffered": bool(mode & K.GLUT_DOUBLE),
+        "accum": bool(mode & K.GLUT_ACCUM),
     }
 
 

@@ -25,6 +25,7 @@ import re
 from typing import Any, Callable
 
 from glemu.error import NotEmulatedError
+from glemu.render.accum import ACCUM_BITS
 from glemu.GLUT import _constants as K
 from glemu.GLUT import _core as C
 from glemu.GLUT import _input as I
@@ -1057,6 +1058,7 @@ def _screen() -> tuple[int, int, int, int]:
 def _window_get(what: int) -> int | None:
     win = STATE.current_window
     fb = win.ctx.framebuffer if win is not None and win.ctx is not None else None
+    accum_bits = ACCUM_BITS if fb is not None and fb.accum is not None else 0
     table: dict[int, Callable[[], int]] = {
         K.GLUT_WINDOW_X: lambda: win.position[0],
         K.GLUT_WINDOW_Y: lambda: win.position[1],
@@ -1069,11 +1071,11 @@ def _window_get(what: int) -> int | None:
         K.GLUT_WINDOW_GREEN_SIZE: lambda: 8,
         K.GLUT_WINDOW_BLUE_SIZE: lambda: 8,
         K.GLUT_WINDOW_ALPHA_SIZE: lambda: 8 if fb.alpha else 0,
-        # glemu has no accumulation buffer (glAccum is not emulated).
-        K.GLUT_WINDOW_ACCUM_RED_SIZE: lambda: 0,
-        K.GLUT_WINDOW_ACCUM_GREEN_SIZE: lambda: 0,
-        K.GLUT_WINDOW_ACCUM_BLUE_SIZE: lambda: 0,
-        K.GLUT_WINDOW_ACCUM_ALPHA_SIZE: lambda: 0,
+        # 16 bits a component with GLUT_ACCUM, as Mesa's visuals have (glemu.render.accum).
+        K.GLUT_WINDOW_ACCUM_RED_SIZE: lambda: accum_bits,
+        K.GLUT_WINDOW_ACCUM_GREEN_SIZE: lambda: accum_bits,
+        K.GLUT_WINDOW_ACCUM_BLUE_SIZE: lambda: accum_bits,
+        K.GLUT_WINDOW_ACCUM_ALPHA_SIZE: lambda: accum_bits,
         K.GLUT_WINDOW_DOUBLEBUFFER: lambda: int(win.double_buffered),
         K.GLUT_WINDOW_RGBA: lambda: 1,
         K.GLUT_WINDOW_COLORMAP_SIZE: lambda: 0,
