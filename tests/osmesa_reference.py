@@ -16,11 +16,11 @@ import sys
 
 os.environ["PYOPENGL_PLATFORM"] = "osmesa"
 
-import ctypes  # noqa: E402
-import importlib  # noqa: E402
+import ctypes
+import importlib
 
-import numpy as np  # noqa: E402
-from OpenGL import GL, osmesa  # noqa: E402
+import numpy as np
+from OpenGL import GL, osmesa
 
 
 def run(module: str, width: int, height: int) -> dict[str, np.ndarray]:

@@ -12,13 +12,13 @@ import os
 import subprocess
 import sys
 
+import accum_scenes as S
 import numpy as np
 import pytest
+from glut_harness import clean_env
 
-import accum_scenes as S
 import glemu
 import glemu.GL as G
-from glut_harness import clean_env
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 

@@ -4,7 +4,6 @@ from __future__ import annotations
 from glemu import _enums as E
 from glemu.commands.errors import check_enum, invalid_enum, invalid_operation, invalid_value
 from glemu.error import NotEmulatedError
-from glemu.render import accum as ACC
 from glemu.state import next_serial
 
 _FUNCS = {int(getattr(E, n)) for n in ("GL_NEVER", "GL_LESS", "GL_EQUAL", "GL_LEQUAL",
