@@ -5,6 +5,8 @@ with the array data dereferenced at compile time.
 """
 from __future__ import annotations
 
+import ctypes
+
 import numpy as np
 
 from glemu import _enums as E
@@ -12,6 +14,7 @@ from glemu.commands import draw as D
 from glemu.commands.errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
 from glemu.context import RECORDER
 from glemu.geometry.client_arrays import ClientArrays, as_raw, buffer_offset, gl_type_of
+from glemu.geometry.primitives import PRIMITIVE_MODES
 from glemu.GL import _immediate as IM
 from glemu.GL._immediate import _ctx
 
@@ -156,6 +159,124 @@ def glDrawElementsus(mode, indices):
 
 def glDrawElementsui(mode, indices):
     glDrawElements(mode, np.asarray(indices).size, E.GL_UNSIGNED_INT, indices)
+
+
+def _multi_draw_counts(ctx, name, mode, drawcount, count, first=None):
+    """The first ``drawcount`` counts (and firsts) of a multi draw, or None after recording the
+    error: drawcount, mode and every count are checked before anything is drawn, as Mesa does,
+    so that an error leaves the framebuffer as it was."""
+    n = int(drawcount)
+    if n < 0:
+        ctx.set_error(GL_INVALID_VALUE, name, (drawcount,), "negative drawcount")
+        return None
+    counts = np.asarray(count, dtype=np.int64).reshape(-1)[:n]
+    firsts = None if first is None else np.asarray(first, dtype=np.int64).reshape(-1)[:n]
+    if int(mode) not in PRIMITIVE_MODES:
+        ctx.set_error(GL_INVALID_ENUM, name, (mode,), f"primitive mode 0x{int(mode):X}")
+        return None
+    if (counts < 0).any() or (firsts is not None and (firsts < 0).any()):
+        ctx.set_error(GL_INVALID_VALUE, name, (), "negative first or count")
+        return None
+    return counts, firsts
+
+
+def glMultiDrawArrays(mode, first, count, drawcount):
+    """Section 2.8: DrawArrays(mode, first[i], count[i]) for each i < drawcount whose count is
+    positive; a negative drawcount is GL_INVALID_VALUE."""
+    ctx = _ctx()
+    _client(ctx)
+    checked = _multi_draw_counts(ctx, "glMultiDrawArrays", mode, drawcount, count, first)
+    if checked is None:
+        return
+    counts, firsts = checked
+    for f, c in zip(firsts, counts):
+        if c != 0:
+            ctx.call("glMultiDrawArrays", D.draw_arrays, mode, int(f), int(c), compiled=False)
+
+
+def _index_pointer(ctx, pointer, count, gltype):
+    """One entry of glMultiDrawElements' array of index pointers: an offset into the bound
+    element buffer; else client indices (an array, or a raw address as a C program - or
+    PyOpenGL's ctypes pointer array - passes it)."""
+    if ctx.client.element_buffer or not isinstance(pointer, (int, np.integer, ctypes.c_void_p)):
+        return pointer
+    address = pointer.value if isinstance(pointer, ctypes.c_void_p) else int(pointer)
+    if not address:
+        return None
+    dt = np.dtype(D.INDEX_DTYPES.get(int(gltype), np.uint8))
+    return np.frombuffer(ctypes.string_at(address, count * dt.itemsize), dtype=dt)
+
+
+def glMultiDrawElements(mode, count, type, indices, drawcount):
+    """Section 2.8: DrawElements(mode, count[i], type, indices[i]) for each i < drawcount whose
+    count is positive; a negative drawcount is GL_INVALID_VALUE."""
+    ctx = _ctx()
+    _client(ctx)
+    checked = _multi_draw_counts(ctx, "glMultiDrawElements", mode, drawcount, count)
+    if checked is None:
+        return
+    counts = checked[0]
+    pointers = list(indices)[:len(counts)]
+    for c, ptr in zip(counts, pointers):
+        if c != 0:
+            ctx.call("glMultiDrawElements", D.draw_elements, mode, int(c), type,
+                     _index_pointer(ctx, ptr, max(int(c), 0), type), compiled=False)
+
+
+#: Table 2.5: format -> (texcoord size, colour size, colour type, normal, vertex size), all
+#: float but C4UB colours.
+_INTERLEAVED = {
+    int(E.GL_V2F): (0, 0, 0, False, 2), int(E.GL_V3F): (0, 0, 0, False, 3),
+    int(E.GL_C4UB_V2F): (0, 4, E.GL_UNSIGNED_BYTE, False, 2),
+    int(E.GL_C4UB_V3F): (0, 4, E.GL_UNSIGNED_BYTE, False, 3),
+    int(E.GL_C3F_V3F): (0, 3, E.GL_FLOAT, False, 3),
+    int(E.GL_N3F_V3F): (0, 0, 0, True, 3),
+    int(E.GL_C4F_N3F_V3F): (0, 4, E.GL_FLOAT, True, 3),
+    int(E.GL_T2F_V3F): (2, 0, 0, False, 3), int(E.GL_T4F_V4F): (4, 0, 0, False, 4),
+    int(E.GL_T2F_C4UB_V3F): (2, 4, E.GL_UNSIGNED_BYTE, False, 3),
+    int(E.GL_T2F_C3F_V3F): (2, 3, E.GL_FLOAT, False, 3),
+    int(E.GL_T2F_N3F_V3F): (2, 0, 0, True, 3),
+    int(E.GL_T2F_C4F_N3F_V3F): (2, 4, E.GL_FLOAT, True, 3),
+    int(E.GL_T4F_C4F_N3F_V4F): (4, 4, E.GL_FLOAT, True, 4),
+}
+
+
+def glInterleavedArrays(format, stride, pointer):
+    """Section 2.8 (table 2.5): the texture coordinate, colour, normal and vertex arrays of
+    one interleaved block, enabled or disabled as the format says, the edge-flag array
+    disabled.  Not compiled into display lists (client state)."""
+    ctx = _ctx()
+    ca = _client(ctx)
+    layout = _INTERLEAVED.get(int(format))
+    if layout is None:
+        return ctx.set_error(GL_INVALID_ENUM, "glInterleavedArrays", (format,), "format")
+    if int(stride) < 0:
+        return ctx.set_error(GL_INVALID_VALUE, "glInterleavedArrays", (stride,), "stride")
+    st, sc, tc, en, sv = layout
+    f = 4
+    c_size = f if tc == E.GL_UNSIGNED_BYTE else sc * f
+    pc = st * f
+    pn = pc + (c_size if sc else 0)
+    pv = pn + (3 * f if en else 0)
+    stride = int(stride) or pv + sv * f
+    if ca.array_buffer and buffer_offset(pointer) is not None:
+        base, raw, data = buffer_offset(pointer), ca.buffers.get(ca.array_buffer), None
+    else:
+        base = 0
+        if isinstance(pointer, np.ndarray):  # its bytes, whatever its dtype (a void pointer)
+            data = np.ascontiguousarray(pointer)
+            raw = data.reshape(-1).view(np.uint8)
+        else:  # bytes, or a sequence of floats
+            data, raw = as_raw(pointer, int(E.GL_FLOAT), 1)
+    ca.edge.enabled = False
+    for ptr, on, size, gltype, offset in (
+            (ca.texcoord, st > 0, st, E.GL_FLOAT, 0), (ca.color, sc > 0, sc, tc, pc),
+            (ca.normal, en, 3, E.GL_FLOAT, pn), (ca.vertex, True, sv, E.GL_FLOAT, pv)):
+        ptr.enabled = bool(on)
+        if on:
+            ptr.size, ptr.type, ptr.stride = int(size), int(gltype), stride
+            ptr.buffer = ca.array_buffer if data is None else 0
+            ptr.data, ptr.raw, ptr.offset = data, raw, base + offset
 
 
 def glArrayElement(i):

@@ -25,11 +25,11 @@ import re
 from typing import Any, Callable
 
 from glemu.error import NotEmulatedError
-from glemu.render.accum import ACCUM_BITS
 from glemu.GLUT import _constants as K
 from glemu.GLUT import _core as C
 from glemu.GLUT import _input as I
 from glemu.GLUT._core import STATE, Window, fatal, need_init, need_window, warning
+from glemu.render.accum import ACCUM_BITS
 
 HAVE_FREEGLUT = True
 

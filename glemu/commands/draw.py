@@ -11,7 +11,7 @@ from glemu.geometry import display_lists as DL
 from glemu.geometry import primitives as P
 from glemu.geometry.client_arrays import buffer_offset
 
-_INDEX_TYPES = {int(E.GL_UNSIGNED_BYTE): np.uint8, int(E.GL_UNSIGNED_SHORT): np.uint16,
+INDEX_DTYPES = _INDEX_TYPES = {int(E.GL_UNSIGNED_BYTE): np.uint8, int(E.GL_UNSIGNED_SHORT): np.uint16,
                 int(E.GL_UNSIGNED_INT): np.uint32}
 
 

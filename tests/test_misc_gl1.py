@@ -1,0 +1,245 @@
+"""More of GL 1.x, against Mesa: glInterleavedArrays (all 14 formats of table 2.5, strides,
+buffer objects), glMultiDrawArrays and glMultiDrawElements (GL 2.1 section 2.8)."""
+from __future__ import annotations
+
+import ctypes
+
+import numpy as np
+import OpenGL.error
+import pytest
+from core_support import error_codes, glemu_query, mesa_query, ortho
+
+import glemu.error
+
+GL_ERRORS = (OpenGL.error.GLError, glemu.error.GLError)
+
+# A quad as a fan, in a corner of the view, with a colour, normal and texcoord per vertex.
+_XY = np.array([[-0.8, -0.75], [0.7, -0.6], [0.75, 0.8], [-0.65, 0.7]])
+_RGBA = np.array([[1.0, 0.1, 0.2, 1.0], [0.1, 1.0, 0.3, 0.6], [0.2, 0.3, 1.0, 0.8],
+                  [0.9, 0.8, 0.1, 0.4]])
+_NRM = np.array([[0.0, 0.0, 1.0], [0.6, 0.0, 0.8], [0.0, -0.6, 0.8], [-0.48, 0.36, 0.8]])
+_ST = np.array([[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]])
+
+FORMATS = ["GL_V2F", "GL_V3F", "GL_C4UB_V2F", "GL_C4UB_V3F", "GL_C3F_V3F", "GL_N3F_V3F",
+           "GL_C4F_N3F_V3F", "GL_T2F_V3F", "GL_T4F_V4F", "GL_T2F_C4UB_V3F", "GL_T2F_C3F_V3F",
+           "GL_T2F_N3F_V3F", "GL_T2F_C4F_N3F_V3F", "GL_T4F_C4F_N3F_V4F"]
+
+
+def _ub(rgba) -> float:
+    """Four unsigned bytes in one float32 slot, as C4UB formats store them."""
+    return float(np.round(np.asarray(rgba) * 255).astype(np.uint8).view(np.float32)[0])
+
+
+def interleaved(fmt: str, pad: int = 0) -> np.ndarray:
+    """The quad's vertices in ``fmt``'s layout (float32, ``pad`` spare floats a vertex)."""
+    parts = fmt[3:].split("_")
+    rows = []
+    for i in range(4):
+        row = []
+        for part in parts:
+            kind, n = part[0], int(part[1])
+            if kind == "T":
+                row += list(_ST[i]) + [0.0, 1.0][:n - 2]
+            elif kind == "C":
+                row += [_ub(_RGBA[i])] if part.endswith("UB") else list(_RGBA[i][:n])
+            elif kind == "N":
+                row += list(_NRM[i])
+            else:
+                z = 0.25 * i - 0.3
+                row += list(_XY[i]) + [z, 1.0][:n - 2]
+        rows.append(row + [7.5] * pad)
+    return np.array(rows, dtype=np.float32)
+
+
+def _texture(gl):
+    tex = np.zeros((4, 4, 4), np.uint8)
+    tex[::2, ::2] = (255, 255, 255, 255)
+    tex[1::2, 1::2] = (255, 200, 40, 255)
+    tex[::2, 1::2] = tex[1::2, ::2] = (40, 60, 200, 255)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                    tex)
+    for p in (gl.GL_TEXTURE_MIN_FILTER, gl.GL_TEXTURE_MAG_FILTER):
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, p, gl.GL_NEAREST)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+
+
+def _setup(gl, fmt):
+    ortho(gl)
+    if "T" in fmt[3:]:
+        _texture(gl)
+    if "N3F" in fmt:
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.5, 0.4, 1.0, 0.0))
+    # Every array enabled first: glInterleavedArrays must disable what the format lacks.
+    for cap in ("GL_VERTEX_ARRAY", "GL_COLOR_ARRAY", "GL_NORMAL_ARRAY",
+                "GL_TEXTURE_COORD_ARRAY", "GL_EDGE_FLAG_ARRAY"):
+        gl.glEnableClientState(getattr(gl, cap))
+
+
+def _enabled(gl):
+    return [bool(gl.glIsEnabled(getattr(gl, cap))) for cap in (
+        "GL_VERTEX_ARRAY", "GL_COLOR_ARRAY", "GL_NORMAL_ARRAY", "GL_TEXTURE_COORD_ARRAY",
+        "GL_EDGE_FLAG_ARRAY")]
+
+
+@pytest.mark.parametrize("pad", [0, 2])
+@pytest.mark.parametrize("fmt", FORMATS)
+def test_interleaved_arrays_every_format(diff, fmt, pad):
+    data = interleaved(fmt, pad)
+
+    def scene(gl):
+        _setup(gl, fmt)
+        gl.glInterleavedArrays(getattr(gl, fmt), data.strides[0] if pad else 0, data)
+        gl.glDrawArrays(gl.GL_TRIANGLE_FAN, 0, 4)
+        for cap in ("GL_VERTEX_ARRAY", "GL_COLOR_ARRAY", "GL_NORMAL_ARRAY",
+                    "GL_TEXTURE_COORD_ARRAY"):
+            gl.glDisableClientState(getattr(gl, cap))
+
+    diff.compare(scene).assert_close(max_pixels=0, min_drawn=1500)
+
+
+@pytest.mark.parametrize("fmt", ["GL_T2F_C4UB_V3F", "GL_C4F_N3F_V3F", "GL_V2F"])
+def test_interleaved_arrays_client_state(diff, fmt):
+    """The arrays the format names are enabled, the others and the edge flags disabled;
+    sizes, types and strides as table 2.5 says."""
+    data = interleaved(fmt)
+
+    def probe(gl):
+        _setup(gl, fmt)
+        gl.glInterleavedArrays(getattr(gl, fmt), 0, data)
+        # The pointers of the format's arrays (the others keep earlier calls' values).
+        names = ["GL_VERTEX_ARRAY_SIZE", "GL_VERTEX_ARRAY_STRIDE"]
+        if "C" in fmt[3:]:
+            names += ["GL_COLOR_ARRAY_SIZE", "GL_COLOR_ARRAY_TYPE", "GL_COLOR_ARRAY_STRIDE"]
+        if "T" in fmt[3:]:
+            names += ["GL_TEXTURE_COORD_ARRAY_SIZE", "GL_TEXTURE_COORD_ARRAY_STRIDE"]
+        if "N3F" in fmt:
+            names += ["GL_NORMAL_ARRAY_STRIDE"]
+        out = _enabled(gl) + [int(gl.glGetIntegerv(getattr(gl, n))) for n in names]
+        for cap in ("GL_VERTEX_ARRAY", "GL_COLOR_ARRAY", "GL_NORMAL_ARRAY",
+                    "GL_TEXTURE_COORD_ARRAY"):
+            gl.glDisableClientState(getattr(gl, cap))
+        return out
+
+    expected = mesa_query(diff, probe)
+    assert glemu_query(diff, probe) == expected
+    assert expected[0] and not expected[4]
+
+
+def test_interleaved_arrays_in_a_buffer_object(diff):
+    data = interleaved("GL_T2F_C4F_N3F_V3F", pad=1)
+
+    def scene(gl):
+        _setup(gl, "GL_T2F_C4F_N3F_V3F")
+        buf = gl.glGenBuffers(1)
+        gl.glBindBuffer(gl.GL_ARRAY_BUFFER, buf)
+        gl.glBufferData(gl.GL_ARRAY_BUFFER, 16 + data.nbytes,
+                        np.concatenate([np.zeros(4, np.float32), data.reshape(-1)]),
+                        gl.GL_STATIC_DRAW)
+        gl.glInterleavedArrays(gl.GL_T2F_C4F_N3F_V3F, data.strides[0], ctypes.c_void_p(16))
+        gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 0)
+        gl.glDrawArrays(gl.GL_TRIANGLE_FAN, 0, 4)
+        gl.glDeleteBuffers(1, [buf])
+        for cap in ("GL_VERTEX_ARRAY", "GL_COLOR_ARRAY", "GL_NORMAL_ARRAY",
+                    "GL_TEXTURE_COORD_ARRAY"):
+            gl.glDisableClientState(getattr(gl, cap))
+
+    diff.compare(scene).assert_close(max_pixels=0, min_drawn=1500)
+
+
+def test_interleaved_arrays_errors(diff):
+    data = interleaved("GL_V2F")
+    for fn in (lambda gl: gl.glInterleavedArrays(gl.GL_RGBA, 0, data),
+               lambda gl: gl.glInterleavedArrays(gl.GL_V2F, -4, data)):
+        mesa, raising, recording = error_codes(diff, fn)
+        assert mesa != 0 and raising == mesa and recording == mesa
+
+
+# -- multi draws ---------------------------------------------------------------------------
+_ANG = np.linspace(0.0, 2.0 * np.pi, 12, endpoint=False) + 0.2
+_RING = np.stack([0.85 * np.cos(_ANG), 0.8 * np.sin(_ANG)], 1).astype(np.float32)
+_RING_COL = np.abs(np.stack([np.cos(_ANG), np.sin(_ANG), np.cos(2 * _ANG)], 1)).astype(np.float32)
+
+
+def _ring_arrays(gl):
+    ortho(gl)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+    gl.glVertexPointer(2, gl.GL_FLOAT, 0, _RING)
+    gl.glColorPointer(3, gl.GL_FLOAT, 0, _RING_COL)
+
+
+def _ring_off(gl):
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+
+
+@pytest.mark.parametrize("mode", ["GL_TRIANGLE_FAN", "GL_LINE_LOOP", "GL_QUADS"])
+def test_multi_draw_arrays(diff, mode):
+    first = np.array([0, 4, 7, 2], np.int32)
+    count = np.array([4, 0, 5, 3], np.int32)  # an empty draw in between
+
+    def scene(gl):
+        _ring_arrays(gl)
+        gl.glMultiDrawArrays(getattr(gl, mode), first, count, 4)
+        _ring_off(gl)
+
+    diff.compare(scene).assert_close(max_pixels=0, min_drawn=40)
+
+
+@pytest.mark.parametrize("buffer", [False, True])
+def test_multi_draw_elements(diff, buffer):
+    lists = [np.array([0, 2, 4, 6], np.uint16), np.array([1, 5, 9], np.uint16),
+             np.array([11, 8, 3, 10, 7], np.uint16)]
+    counts = np.array([len(a) for a in lists], np.int32)
+    packed = np.concatenate(lists)
+
+    def scene(gl):
+        _ring_arrays(gl)
+        if buffer:
+            ebo = gl.glGenBuffers(1)
+            gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, ebo)
+            gl.glBufferData(gl.GL_ELEMENT_ARRAY_BUFFER, packed.nbytes, packed, gl.GL_STATIC_DRAW)
+            offsets = np.concatenate([[0], np.cumsum(counts[:-1])]) * 2
+            pointers = (ctypes.c_void_p * 3)(*[int(o) for o in offsets])
+        else:  # client indices, addressed as a C program (and PyOpenGL) passes them
+            pointers = (ctypes.c_void_p * 3)(*[a.ctypes.data for a in lists])
+        gl.glMultiDrawElements(gl.GL_POLYGON, counts, gl.GL_UNSIGNED_SHORT, pointers, 3)
+        if buffer:
+            gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, 0)
+            gl.glDeleteBuffers(1, [ebo])
+        _ring_off(gl)
+
+    diff.compare(scene).assert_close(max_pixels=0, min_drawn=200)
+
+
+def test_multi_draw_errors(diff):
+    first = np.array([0, 1], np.int32)
+    count = np.array([3, 3], np.int32)
+    for fn in (lambda gl: gl.glMultiDrawArrays(gl.GL_TRIANGLES, first, count, -1),
+               lambda gl: gl.glMultiDrawArrays(0x20, first, count, 2),
+               lambda gl: gl.glMultiDrawArrays(gl.GL_TRIANGLES, first,
+                                               np.array([3, -1], np.int32), 2)):
+        mesa, raising, recording = error_codes(diff, fn)
+        assert mesa != 0 and raising == mesa and recording == mesa
+
+
+def test_multi_draw_error_draws_nothing(diff):
+    """A negative count anywhere: GL_INVALID_VALUE before any of the draws (Mesa's order)."""
+    def scene(gl):
+        _ring_arrays(gl)
+        try:
+            gl.glMultiDrawArrays(gl.GL_TRIANGLE_FAN, np.array([0, 4], np.int32),
+                                 np.array([6, -2], np.int32), 2)
+        except GL_ERRORS as e:
+            assert e.err == gl.GL_INVALID_VALUE
+        assert gl.glGetError() == 0
+        gl.glColor3f(0.3, 0.6, 0.9)
+        gl.glRectf(-0.2, -0.2, 0.2, 0.2)
+        _ring_off(gl)
+
+    diff.compare(scene).assert_close(max_pixels=0, min_drawn=100)
