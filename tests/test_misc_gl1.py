@@ -243,3 +243,78 @@ def test_multi_draw_error_draws_nothing(diff):
         _ring_off(gl)
 
     diff.compare(scene).assert_close(max_pixels=0, min_drawn=100)
+
+
+# -- glCopyPixels (section 4.3.3) ------------------------------------------------------------
+def _pattern(gl):
+    """Smooth-coloured, translucent triangles in the lower left quarter-and-a-bit."""
+    ortho(gl)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor4f(1.0, 0.2, 0.1, 1.0)
+    gl.glVertex2f(-0.95, -0.95)
+    gl.glColor4f(0.2, 1.0, 0.3, 0.5)
+    gl.glVertex2f(0.05, -0.9)
+    gl.glColor4f(0.1, 0.3, 1.0, 0.75)
+    gl.glVertex2f(-0.9, 0.1)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("zoom", [(1.0, 1.0), (2.0, 1.5), (0.5, 0.75), (1.0, -1.0), (-1.5, 1.0)])
+def test_copy_pixels_with_zoom(diff, zoom):
+    def scene(gl):
+        _pattern(gl)
+        gl.glPixelZoom(*zoom)
+        gl.glRasterPos2f(0.1 if zoom[0] > 0 else 0.95, 0.05 if zoom[1] > 0 else 0.95)
+        gl.glCopyPixels(0, 0, 30, 30, gl.GL_COLOR)
+        gl.glPixelZoom(1.0, 1.0)
+
+    diff.compare(scene).assert_close(max_pixels=0, min_drawn=600)
+
+
+def test_copy_pixels_overlapping_source_and_fragment_ops(diff):
+    """An overlapping copy reads the source before writing; the copied fragments are blended,
+    depth-tested at the raster depth and scissored as any fragment."""
+    def scene(gl):
+        _pattern(gl)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glColor3f(0.9, 0.9, 0.2)
+        gl.glRectf(-0.3, -0.3, 0.2, 0.2)  # at depth 0.5: nearer than the copy below
+        gl.glEnable(gl.GL_BLEND)
+        gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+        gl.glEnable(gl.GL_SCISSOR_TEST)
+        gl.glScissor(0, 0, 50, 44)
+        gl.glRasterPos3f(-0.75, -0.8, 0.3)
+        gl.glCopyPixels(2, 3, 34, 30, gl.GL_COLOR)
+
+    diff.compare(scene).assert_close(max_pixels=0, min_drawn=600)
+
+
+def test_copy_pixels_in_a_display_list_reads_at_execution(diff):
+    def scene(gl):
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, gl.GL_COMPILE)
+        gl.glRasterPos2f(0.1, 0.1)
+        gl.glCopyPixels(0, 0, 28, 28, gl.GL_COLOR)
+        gl.glEndList()
+        _pattern(gl)  # drawn after compiling: the list copies it
+        gl.glCallList(lst)
+        gl.glDeleteLists(lst, 1)
+
+    diff.compare(scene).assert_close(max_pixels=0, min_drawn=600)
+
+
+def test_copy_pixels_errors(diff):
+    for fn in (lambda gl: gl.glCopyPixels(0, 0, 4, 4, gl.GL_RGBA),
+               lambda gl: gl.glCopyPixels(0, 0, -1, 4, gl.GL_COLOR)):
+        mesa, raising, recording = error_codes(diff, fn)
+        assert mesa != 0 and raising == mesa and recording == mesa
+
+
+def test_copy_pixels_of_depth_or_stencil_is_not_emulated(diff):
+    import glemu.GL as G
+    from glemu.error import NotEmulatedError
+
+    diff.glemu.reset()
+    for kind in (G.GL_DEPTH, G.GL_STENCIL):
+        with pytest.raises(NotEmulatedError, match="glCopyPixels"):
+            G.glCopyPixels(0, 0, 4, 4, kind)

@@ -127,6 +127,11 @@ def glDrawPixels(width, height, format, type, pixels):
     return ctx.call("glDrawPixels", PX.draw_pixels, w, h, int(format), int(type), rgba)
 
 
+def glCopyPixels(x, y, width, height, type):
+    return _ctx().call("glCopyPixels", PX.copy_pixels, _int(x), _int(y), _int(width),
+                       _int(height), int(type))
+
+
 def _int(v) -> int:
     return round(v) if isinstance(v, float) else int(v)
 

@@ -1,5 +1,6 @@
 """Pixel storage, the raster position and pixel rectangles (GL 2.1 specification, sections
-2.13, 3.6 and 3.7): glPixelStore, glRasterPos, glWindowPos, glPixelZoom, glBitmap, glDrawPixels.
+2.13, 3.6, 3.7 and 4.3.3): glPixelStore, glRasterPos, glWindowPos, glPixelZoom, glBitmap,
+glDrawPixels, glCopyPixels.
 
 Client memory is unpacked here (section 3.6.1, honouring the unpack modes) into numpy arrays
 before a command is run or compiled into a display list, as GL unpacks it when the command is
@@ -14,7 +15,7 @@ import math
 import numpy as np
 
 from glemu import _enums as E
-from glemu.commands.errors import GL_OUT_OF_MEMORY, invalid_enum, invalid_value
+from glemu.commands.errors import GL_OUT_OF_MEMORY, invalid_enum, invalid_operation, invalid_value
 from glemu.context import GLErrorCode
 from glemu.error import NotEmulatedError
 from glemu.state.pixels import PixelStoreState
@@ -318,5 +319,33 @@ def draw_pixels(ctx, width, height, fmt, gltype, rgba) -> None:
         # No client memory (and no pixel buffer object): undefined in GL; Mesa reports
         # GL_OUT_OF_MEMORY.
         raise GLErrorCode(GL_OUT_OF_MEMORY, "glDrawPixels without pixel data")
+    rx, ry = cur.raster_position[:2]
+    ctx.renderer.pixels.draw_pixels(_iround(rx), _iround(ry), rgba)
+
+
+_COPY_TYPES = {int(E.GL_COLOR), int(E.GL_DEPTH), int(E.GL_STENCIL)}
+
+
+def copy_pixels(ctx, x, y, width, height, gltype) -> None:
+    """glCopyPixels (section 4.3.3) of colours: the read buffer's rectangle (x, y, width,
+    height), read before anything is written, drawn as glDrawPixels of GL_RGBA would draw it
+    at the raster position (pixel zoom, texturing, fog and the per-fragment operations apply).
+    Copies of depth or stencil values are not emulated (nor is glDrawPixels of them)."""
+    t = int(gltype)
+    if t not in _COPY_TYPES:
+        raise invalid_enum(f"glCopyPixels type 0x{t:X}")
+    if int(width) < 0 or int(height) < 0:
+        raise invalid_value("glCopyPixels width or height < 0")
+    fb = ctx.framebuffer
+    if (t == int(E.GL_DEPTH) and not fb.depth) or (t == int(E.GL_STENCIL) and not fb.stencil):
+        raise invalid_operation("glCopyPixels: no such buffer")
+    if t != int(E.GL_COLOR):
+        raise NotEmulatedError("glCopyPixels(GL_DEPTH/GL_STENCIL)",
+                               "glemu copies colours only (glDrawPixels draws colours only)")
+    cur = ctx.state.current
+    if not cur.raster_valid or int(width) == 0 or int(height) == 0:
+        return
+    rgba = fb.read(int(x), int(y), int(width), int(height), int(E.GL_RGBA),
+                   int(E.GL_UNSIGNED_BYTE), np.uint8, 4)
     rx, ry = cur.raster_position[:2]
     ctx.renderer.pixels.draw_pixels(_iround(rx), _iround(ry), rgba)
