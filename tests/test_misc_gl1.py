@@ -318,3 +318,73 @@ def test_copy_pixels_of_depth_or_stencil_is_not_emulated(diff):
     for kind in (G.GL_DEPTH, G.GL_STENCIL):
         with pytest.raises(NotEmulatedError, match="glCopyPixels"):
             G.glCopyPixels(0, 0, 4, 4, kind)
+
+
+# -- colour-index calls in RGBA mode (sections 2.7, 4.2.2, 4.2.3) ---------------------------
+def test_index_calls_keep_state_and_draw_nothing_different(diff):
+    """glIndex, glClearIndex and glIndexMask change only the index state in RGBA mode: the
+    frame is the one drawn without them, the queries read what Mesa reads."""
+    def probe(gl):
+        out = []
+
+        def q():
+            out.extend([float(gl.glGetFloatv(gl.GL_CURRENT_INDEX)),
+                        int(gl.glGetIntegerv(gl.GL_CURRENT_INDEX)),
+                        int(gl.glGetIntegerv(gl.GL_INDEX_WRITEMASK)),
+                        float(gl.glGetFloatv(gl.GL_INDEX_CLEAR_VALUE))])
+        q()
+        gl.glIndexf(2.7)
+        gl.glIndexMask(0x5A)
+        gl.glClearIndex(3.25)
+        q()
+        gl.glIndexi(-4)
+        gl.glClearIndex(-1.5)
+        q()
+        gl.glIndexub(200)
+        gl.glIndexMask(0xFFFFFFFF)
+        gl.glClearIndex(6.0)
+        q()
+        gl.glBegin(gl.GL_POINTS)
+        gl.glIndexs(9)
+        gl.glVertex2f(0.0, 0.0)
+        gl.glEnd()
+        q()
+        gl.glPushAttrib(gl.GL_CURRENT_BIT | gl.GL_COLOR_BUFFER_BIT)
+        gl.glIndexd(1.0)
+        gl.glClearIndex(7.0)
+        gl.glPopAttrib()
+        q()
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, gl.GL_COMPILE)
+        gl.glIndexiv([33])
+        gl.glEndList()
+        q()
+        gl.glCallList(lst)
+        gl.glDeleteLists(lst, 1)
+        q()
+        out.append(int(gl.glGetError()))
+        return out
+
+    expected = mesa_query(diff, probe)
+    assert glemu_query(diff, probe) == expected
+    assert expected[5] == 3 and expected[-5] == 33.0  # glIndexf(2.7) read as 3; the list ran
+
+    def scene(gl, with_index):
+        ortho(gl)
+        if with_index:
+            gl.glIndexMask(0)
+            gl.glClearIndex(5.0)
+            gl.glIndexi(3)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for x, y in ((-0.8, -0.7), (0.75, -0.5), (0.1, 0.8)):
+            if with_index:
+                gl.glIndexf(x * 10)
+            gl.glColor3f(abs(x), abs(y), 0.5)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+
+    plain = diff.compare(lambda gl: scene(gl, False))
+    indexed = diff.compare(lambda gl: scene(gl, True))
+    indexed.assert_close(max_pixels=0, min_drawn=500)
+    assert np.array_equal(indexed.actual, plain.actual)

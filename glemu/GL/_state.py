@@ -12,6 +12,8 @@ from glemu.commands import enable as EN
 from glemu.commands import lighting as LI
 from glemu.commands import raster as R
 from glemu.commands import transform as T
+from glemu.context import RECORDER
+from glemu.error import NotEmulatedError
 from glemu.GL._immediate import _ctx, _params, _snorm32
 
 
@@ -200,6 +202,65 @@ def glClearStencil(s):
 
 def glClearAccum(r, g, b, a):
     return _call("glClearAccum", R.clear_accum, r, g, b, a)
+
+
+def glClearIndex(c):
+    return _call("glClearIndex", R.clear_index, c)
+
+
+def glIndexMask(mask):
+    return _call("glIndexMask", R.index_mask, mask)
+
+
+def _index(name, value):
+    """glIndex: legal between glBegin and glEnd; in RGBA mode only the current index changes."""
+    ctx = _ctx()
+    if RECORDER.active:
+        if ctx.compiling is not None:
+            raise NotEmulatedError(f"{name} between glBegin and glEnd in a display list")
+        ctx.state.current.index = float(value)
+        return None
+    return ctx.call(name, R.current_index, float(value))
+
+
+def glIndexf(c):
+    return _index("glIndexf", np.float32(c))
+
+
+def glIndexd(c):
+    return _index("glIndexd", float(c))
+
+
+def glIndexi(c):
+    return _index("glIndexi", int(c))
+
+
+def glIndexs(c):
+    return _index("glIndexs", int(np.int16(c)))
+
+
+def glIndexub(c):
+    return _index("glIndexub", int(np.uint8(c)))
+
+
+def glIndexfv(c):
+    return glIndexf(np.asarray(c).reshape(-1)[0])
+
+
+def glIndexdv(c):
+    return glIndexd(np.asarray(c).reshape(-1)[0])
+
+
+def glIndexiv(c):
+    return glIndexi(np.asarray(c).reshape(-1)[0])
+
+
+def glIndexsv(c):
+    return glIndexs(np.asarray(c).reshape(-1)[0])
+
+
+def glIndexubv(c):
+    return glIndexub(np.asarray(c).reshape(-1)[0])
 
 
 def glAccum(op, value):

@@ -122,6 +122,10 @@ def _getters() -> dict[int, Callable]:
     col = lambda c: c.state.color  # noqa: E731
     add("GL_COLOR_CLEAR_VALUE", lambda c: col(c).clear_color)
     add("GL_COLOR_WRITEMASK", lambda c: col(c).color_mask)
+    add("GL_INDEX_CLEAR_VALUE", lambda c: (col(c).clear_index,))
+    # An unsigned mask read as a GLint, as Mesa returns it (all bits set: -1).
+    add("GL_INDEX_WRITEMASK", lambda c: (col(c).index_mask - ((col(c).index_mask >> 31) << 32),))
+    add("GL_CURRENT_INDEX", lambda c: (cur(c).index,))
     add("GL_ALPHA_TEST_FUNC", lambda c: (col(c).alpha_func,))
     add("GL_ALPHA_TEST_REF", lambda c: (col(c).alpha_ref,))
     add("GL_BLEND_SRC", lambda c: (col(c).blend_src_rgb,))

@@ -69,6 +69,22 @@ def clear_stencil(ctx, s) -> None:
     ctx.state.stencil.clear = int(s)
 
 
+def clear_index(ctx, c) -> None:
+    """glClearIndex (section 4.2.3): no effect in RGBA mode.  Mesa keeps the index as an
+    integer (truncated), and so does glemu."""
+    ctx.state.color.clear_index = int(float(c))
+
+
+def index_mask(ctx, mask) -> None:
+    """glIndexMask (section 4.2.2): no effect in RGBA mode."""
+    ctx.state.color.index_mask = int(mask) & 0xFFFFFFFF
+
+
+def current_index(ctx, value) -> None:
+    """glIndex (section 2.7): the current colour index, no effect in RGBA mode."""
+    ctx.state.current.index = float(value)
+
+
 def clear_accum(ctx, r, g, b, a) -> None:
     """glClearAccum (section 4.2.3): each value clamped to [-1, 1]."""
     ctx.state.accum.clear = tuple(min(max(float(v), -1.0), 1.0) for v in (r, g, b, a))

@@ -15,6 +15,7 @@ class CurrentState:
     normal: tuple[float, float, float] = (0.0, 0.0, 1.0)
     texcoord: Vec4 = (0.0, 0.0, 0.0, 1.0)
     edge_flag: bool = True
+    index: float = 1.0  # the colour index: kept, no effect in RGBA mode (section 2.7)
     raster_position: Vec4 = (0.0, 0.0, 0.0, 1.0)  # window coordinates
     raster_distance: float = 0.0
     raster_color: Vec4 = (1.0, 1.0, 1.0, 1.0)

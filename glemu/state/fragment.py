@@ -93,6 +93,9 @@ class ColorBufferState:
     dither: bool = True
     color_mask: tuple[bool, bool, bool, bool] = (True, True, True, True)
     clear_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+    # Colour-index state: kept and reported, no effect in RGBA mode (sections 4.2.2, 4.2.3).
+    clear_index: int = 0
+    index_mask: int = 0xFFFFFFFF
     draw_buffer: int = 0x0405  # GL_BACK (GL_FRONT for single-buffered windows)
     read_buffer: int = 0x0405
 
