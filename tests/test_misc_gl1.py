@@ -388,3 +388,104 @@ def test_index_calls_keep_state_and_draw_nothing_different(diff):
     indexed = diff.compare(lambda gl: scene(gl, True))
     indexed.assert_close(max_pixels=0, min_drawn=500)
     assert np.array_equal(indexed.actual, plain.actual)
+
+
+# -- glPixelTransfer colour scale and bias (section 3.6.4) ---------------------------------------
+_TRANSFER = (("GL_RED_SCALE", 0.5), ("GL_GREEN_BIAS", 0.2), ("GL_BLUE_SCALE", 2.0),
+             ("GL_ALPHA_SCALE", 0.5), ("GL_ALPHA_BIAS", 0.1), ("GL_RED_BIAS", -0.05))
+_IMAGE = (np.indices((12, 16)).sum(axis=0)[..., None] * np.array([9, 5, 3, 7]) % 256
+          ).astype(np.uint8)
+
+
+def _transfer(gl, on=True):
+    for name, value in _TRANSFER:
+        gl.glPixelTransferf(getattr(gl, name), value if on else float(name.endswith("SCALE")))
+
+
+@pytest.mark.parametrize("fmt", ["GL_RGBA", "GL_RGB", "GL_GREEN", "GL_LUMINANCE"])
+def test_pixel_transfer_draw_and_copy_pixels(diff, fmt):
+    """Scale and bias apply to every component after unpacking filled in the missing ones
+    (alpha 1 of GL_RGB, as Mesa does), then clamp; glCopyPixels applies them again."""
+    comps = {"GL_RGBA": [0, 1, 2, 3], "GL_RGB": [0, 1, 2], "GL_GREEN": [1], "GL_LUMINANCE": [0]}
+    img = np.ascontiguousarray(_IMAGE[..., comps[fmt]])
+
+    def scene(gl):
+        _transfer(gl)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        gl.glRasterPos2f(-0.9, -0.9)
+        gl.glDrawPixels(16, 12, getattr(gl, fmt), gl.GL_UNSIGNED_BYTE, img)
+        gl.glPixelZoom(1.5, 2.0)
+        gl.glRasterPos2f(0.0, -0.2)
+        gl.glCopyPixels(3, 3, 16, 12, gl.GL_COLOR)
+        gl.glPixelZoom(1.0, 1.0)
+        _transfer(gl, on=False)
+
+    diff.compare(scene).assert_close(max_pixels=0, min_drawn=400)
+
+
+def test_pixel_transfer_tex_image(diff):
+    def scene(gl):
+        ortho(gl)
+        _transfer(gl)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 16, 12, 0, gl.GL_RGBA,
+                        gl.GL_UNSIGNED_BYTE, _IMAGE)
+        gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 0, 2, 2, 4, 4, gl.GL_RGB, gl.GL_FLOAT,
+                           np.full((4, 4, 3), 0.4, np.float32))
+        _transfer(gl, on=False)
+        for p in (gl.GL_TEXTURE_MIN_FILTER, gl.GL_TEXTURE_MAG_FILTER):
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, p, gl.GL_NEAREST)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glBegin(gl.GL_QUADS)
+        for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
+            gl.glTexCoord2f(s, t)
+            gl.glVertex2f(1.6 * s - 0.8, 1.6 * t - 0.8)
+        gl.glEnd()
+
+    diff.compare(scene).assert_close(max_pixels=0, min_drawn=1500)
+
+
+@pytest.mark.parametrize("fmt, gltype", [("GL_RGBA", "GL_UNSIGNED_BYTE"), ("GL_BGR", "GL_FLOAT"),
+                                          ("GL_ALPHA", "GL_UNSIGNED_BYTE"),
+                                          ("GL_LUMINANCE_ALPHA", "GL_FLOAT")])
+def test_pixel_transfer_read_pixels(diff, fmt, gltype):
+    def probe(gl):
+        ortho(gl)
+        gl.glClearColor(0.0, 0.0, 0.0, 0.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        gl.glRasterPos2f(-1.0, -1.0)
+        gl.glDrawPixels(16, 12, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _IMAGE)
+        _transfer(gl)
+        gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 1)
+        data = gl.glReadPixels(0, 0, 16, 12, getattr(gl, fmt), getattr(gl, gltype))
+        values = [float(gl.glGetFloatv(getattr(gl, n))) for n, _v in _TRANSFER]
+        _transfer(gl, on=False)
+        arr = np.frombuffer(data, np.uint8) if isinstance(data, bytes) else np.asarray(data)
+        return arr.astype(np.float64).reshape(-1).tolist(), values
+
+    expected = mesa_query(diff, probe)
+    actual = glemu_query(diff, probe)
+    assert actual[1] == expected[1]
+    np.testing.assert_array_equal(np.array(actual[0]), np.array(expected[0]))
+    assert len(set(expected[0])) > 10
+
+
+def test_pixel_transfer_other_parameters(diff):
+    import glemu.GL as G
+    from glemu.error import NotEmulatedError
+
+    def defaults(gl):
+        for name, value in (("GL_MAP_COLOR", 0), ("GL_INDEX_SHIFT", 0), ("GL_DEPTH_SCALE", 1),
+                            ("GL_DEPTH_BIAS", 0)):
+            gl.glPixelTransferi(getattr(gl, name), value)
+        return [float(gl.glGetFloatv(getattr(gl, n))) for n in (
+            "GL_MAP_COLOR", "GL_INDEX_SHIFT", "GL_DEPTH_SCALE", "GL_RED_SCALE", "GL_BLUE_BIAS")]
+
+    assert glemu_query(diff, defaults) == mesa_query(diff, defaults)
+    mesa, raising, recording = error_codes(diff, lambda gl: gl.glPixelTransferf(gl.GL_RGBA, 1.0))
+    assert mesa == raising == recording == 0x0500
+    diff.glemu.reset()
+    with pytest.raises(NotEmulatedError, match="glPixelTransfer"):
+        G.glPixelTransferf(G.GL_DEPTH_SCALE, 2.0)

@@ -127,6 +127,14 @@ def glDrawPixels(width, height, format, type, pixels):
     return ctx.call("glDrawPixels", PX.draw_pixels, w, h, int(format), int(type), rgba)
 
 
+def glPixelTransferf(pname, param):
+    return _ctx().call("glPixelTransferf", PX.pixel_transfer, pname, float(param))
+
+
+def glPixelTransferi(pname, param):
+    return _ctx().call("glPixelTransferi", PX.pixel_transfer, pname, int(param))
+
+
 def glCopyPixels(x, y, width, height, type):
     return _ctx().call("glCopyPixels", PX.copy_pixels, _int(x), _int(y), _int(width),
                        _int(height), int(type))

@@ -9,9 +9,11 @@ import numpy as np
 from glemu import _enums as E
 from glemu.commands import enable as EN
 from glemu.commands import lighting as LI
+from glemu.commands import pixels as PX
 from glemu.commands import query as Q
 from glemu.commands.errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
 from glemu.context import RECORDER
+from glemu.error import NotEmulatedError
 from glemu.GL._immediate import _ctx
 
 
@@ -144,9 +146,38 @@ def _read_pixels(ctx, x, y, w, h, fmt, gltype):
         raise GLErrorCode(GL_INVALID_OPERATION, "no depth buffer")
     if f == int(E.GL_STENCIL_INDEX) and not fb.stencil:
         raise GLErrorCode(GL_INVALID_OPERATION, "no stencil buffer")
+    if PX.transfer_active(ctx) and f not in (int(E.GL_DEPTH_COMPONENT),
+                                             int(E.GL_STENCIL_INDEX)):
+        return _read_transferred(ctx, int(x), int(y), int(w), int(h), f, t)
     if f in (int(E.GL_LUMINANCE), int(E.GL_LUMINANCE_ALPHA)):
         return _read_luminance(fb, int(x), int(y), int(w), int(h), f, t)
     return fb.read(int(x), int(y), int(w), int(h), f, t, _READ_TYPES[t], _READ_FORMATS[f])
+
+
+_COMPONENTS = {int(E.GL_RGBA): [0, 1, 2, 3], int(E.GL_RGB): [0, 1, 2],
+               int(E.GL_BGRA): [2, 1, 0, 3], int(E.GL_BGR): [2, 1, 0], int(E.GL_RED): [0],
+               int(E.GL_GREEN): [1], int(E.GL_BLUE): [2], int(E.GL_ALPHA): [3]}
+
+
+def _read_transferred(ctx, x, y, w, h, f, t):
+    """glReadPixels of colours under a non-identity pixel transfer (section 4.3.2): the colours
+    as floats, scaled, biased and clamped (not for GL_FLOAT, as on Mesa), then packed as Mesa
+    packs floats (unsigned bytes rounded to nearest even; other types are not emulated here)."""
+    if t not in (int(E.GL_FLOAT), int(E.GL_UNSIGNED_BYTE)):
+        raise NotEmulatedError(f"glReadPixels of type 0x{t:X} with glPixelTransfer scale/bias")
+    rgba = ctx.framebuffer.read(x, y, w, h, int(E.GL_RGBA), int(E.GL_FLOAT), np.float32, 4)
+    # Mesa leaves the values of float reads unclamped.
+    rgba = PX.apply_transfer(ctx, rgba, clamp=t != int(E.GL_FLOAT))
+    if f in _COMPONENTS:
+        out = rgba[..., _COMPONENTS[f]]
+    else:
+        # Mesa clamps the components it sums (also for float reads).
+        rgb = np.clip(rgba[..., :3], np.float32(0.0), np.float32(1.0))
+        lum = np.minimum(rgb.sum(axis=2, dtype=np.float32), np.float32(1.0))
+        out = np.stack([lum] if f == int(E.GL_LUMINANCE) else [lum, rgba[..., 3]], axis=2)
+    if t == int(E.GL_FLOAT):
+        return np.ascontiguousarray(out, dtype=np.float32)
+    return np.rint(out * np.float32(255.0)).astype(np.uint8)
 
 
 def _read_luminance(fb, x, y, w, h, f, t):

@@ -301,6 +301,66 @@ def bitmap(ctx, width, height, xorig, yorig, xmove, ymove, bits) -> None:
     cur.raster_position = (float(F32(rx) + F32(xmove)), float(F32(ry) + F32(ymove)), rz, rw)
 
 
+# -- pixel transfer (section 3.6.4, "Arithmetic on Components") ------------------------------------
+_SCALE_BIAS = {int(getattr(E, f"GL_{c}_{k}")): (k, i)
+               for i, c in enumerate(("RED", "GREEN", "BLUE", "ALPHA")) for k in ("SCALE", "BIAS")}
+#: The other glPixelTransfer parameters and their initial values: accepted at those values only.
+_TRANSFER_DEFAULTS = {int(E.GL_MAP_COLOR): 0.0, int(E.GL_MAP_STENCIL): 0.0,
+                      int(E.GL_INDEX_SHIFT): 0.0, int(E.GL_INDEX_OFFSET): 0.0,
+                      int(E.GL_DEPTH_SCALE): 1.0, int(E.GL_DEPTH_BIAS): 0.0}
+
+
+def pixel_transfer(ctx, pname, value) -> None:
+    """glPixelTransfer (section 3.6.4): the colour scales and biases (applied by glDrawPixels,
+    glCopyPixels, glReadPixels and glTexImage); the colour/stencil maps, index shift and offset
+    and the depth scale and bias only at their initial values (else NotEmulatedError)."""
+    p = int(pname)
+    px = ctx.state.pixel
+    if p in _SCALE_BIAS:
+        kind, i = _SCALE_BIAS[p]
+        attr = "scale" if kind == "SCALE" else "bias"
+        values = list(getattr(px, attr))
+        values[i] = float(F32(value))
+        setattr(px, attr, tuple(values))
+        return
+    if p not in _TRANSFER_DEFAULTS:
+        raise invalid_enum(f"glPixelTransfer parameter 0x{p:X}")
+    if float(value) != _TRANSFER_DEFAULTS[p]:
+        raise NotEmulatedError(f"glPixelTransfer(0x{p:X}, {value})",
+                               "glemu emulates the colour scales and biases only")
+
+
+def transfer_value(ctx, pname: int):
+    """glGet of a colour scale or bias, or None when ``pname`` is not one."""
+    hit = _SCALE_BIAS.get(int(pname))
+    if hit is None:
+        return None
+    kind, i = hit
+    return (ctx.state.pixel.scale if kind == "SCALE" else ctx.state.pixel.bias)[i]
+
+
+def transfer_active(ctx) -> bool:
+    px = ctx.state.pixel
+    return px.scale != (1.0, 1.0, 1.0, 1.0) or px.bias != (0.0, 0.0, 0.0, 0.0)
+
+
+def apply_transfer(ctx, rgba: np.ndarray, clamp: bool = True) -> np.ndarray:
+    """Scale and bias (float32, as Mesa) of RGBA colours (uint8 or float), then the final
+    clamp to [0, 1] (``clamp``): a float32 image.  Mesa applies them to all four components,
+    also to those the format lacked and unpacking filled in (alpha 1 of GL_RGB ...)."""
+    c = rgba.astype(F32) / F32(255.0) if rgba.dtype == np.uint8 else rgba.astype(F32)
+    px = ctx.state.pixel
+    out = (c * np.asarray(px.scale, F32) + np.asarray(px.bias, F32)).astype(F32)
+    return np.clip(out, F32(0.0), F32(1.0)).astype(F32) if clamp else out
+
+
+def transferred_rgba(ctx, image: np.ndarray, fmt: int) -> np.ndarray:
+    """An unpacked client image as RGBA floats after the pixel transfer operations (glTexImage,
+    glTexSubImage)."""
+    rgba = to_rgba(normalized(image), fmt)
+    return apply_transfer(ctx, rgba).astype(np.float64) if transfer_active(ctx) else rgba
+
+
 def _iround(v: float) -> int:
     return math.floor(abs(v) + 0.5) * (1 if v >= 0 else -1)
 
@@ -320,6 +380,8 @@ def draw_pixels(ctx, width, height, fmt, gltype, rgba) -> None:
         # GL_OUT_OF_MEMORY.
         raise GLErrorCode(GL_OUT_OF_MEMORY, "glDrawPixels without pixel data")
     rx, ry = cur.raster_position[:2]
+    if transfer_active(ctx):
+        rgba = apply_transfer(ctx, rgba)
     ctx.renderer.pixels.draw_pixels(_iround(rx), _iround(ry), rgba)
 
 
@@ -348,4 +410,6 @@ def copy_pixels(ctx, x, y, width, height, gltype) -> None:
     rgba = fb.read(int(x), int(y), int(width), int(height), int(E.GL_RGBA),
                    int(E.GL_UNSIGNED_BYTE), np.uint8, 4)
     rx, ry = cur.raster_position[:2]
+    if transfer_active(ctx):
+        rgba = apply_transfer(ctx, rgba)
     ctx.renderer.pixels.draw_pixels(_iround(rx), _iround(ry), rgba)

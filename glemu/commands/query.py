@@ -184,6 +184,14 @@ def _getters() -> dict[int, Callable]:
         g[code] = lambda c, code=code: (PX.store_value(c, code),)
     add("GL_ZOOM_X", lambda c: (c.state.pixel.zoom_x,))
     add("GL_ZOOM_Y", lambda c: (c.state.pixel.zoom_y,))
+    for code in PX._SCALE_BIAS:
+        g[code] = lambda c, code=code: (PX.transfer_value(c, code),)
+    add("GL_MAP_COLOR", lambda c: (False,))
+    add("GL_MAP_STENCIL", lambda c: (False,))
+    add("GL_INDEX_SHIFT", lambda c: (0,))
+    add("GL_INDEX_OFFSET", lambda c: (0,))
+    add("GL_DEPTH_SCALE", lambda c: (1.0,))
+    add("GL_DEPTH_BIAS", lambda c: (0.0,))
     # hints
     for name in ("GL_PERSPECTIVE_CORRECTION_HINT", "GL_POINT_SMOOTH_HINT", "GL_LINE_SMOOTH_HINT",
                  "GL_POLYGON_SMOOTH_HINT", "GL_FOG_HINT", "GL_GENERATE_MIPMAP_HINT",

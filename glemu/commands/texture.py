@@ -244,7 +244,7 @@ def tex_image_2d(ctx, target, level, internal, width, height, border, fmt, gltyp
         texels = np.zeros((height, width, 4), dtype=np.uint8)
         texels[..., 3] = 255 if base not in (ALPHA, LUMINANCE_ALPHA, INTENSITY, RGBA) else 0
     else:
-        texels = to_texels(PX.to_rgba(PX.normalized(image), fmt), base)
+        texels = to_texels(PX.transferred_rgba(ctx, image, fmt), base)
     tex.levels[level] = TextureImage(width, height, int(internal), base, texels, border)
     _changed(tex, level)
 
@@ -288,7 +288,7 @@ def tex_sub_image_2d(ctx, target, level, xoffset, yoffset, width, height, fmt, g
     tex, img = _sub_level(ctx, target, level, x, y, w, h, "glTexSubImage2D")
     if w == 0 or h == 0 or image is None:
         return
-    img.texels[y:y + h, x:x + w] = to_texels(PX.to_rgba(PX.normalized(image), fmt), img.base)
+    img.texels[y:y + h, x:x + w] = to_texels(PX.transferred_rgba(ctx, image, fmt), img.base)
     _changed(tex, int(level))
 
 
@@ -299,6 +299,8 @@ def _read_framebuffer(ctx, x: int, y: int, w: int, h: int) -> np.ndarray:
     rgba = data.astype(np.float64) / 255.0
     if not ctx.framebuffer.alpha:
         rgba[..., 3] = 1.0
+    if PX.transfer_active(ctx):  # section 3.8.2: as glCopyPixels, the pixel transfer applies
+        rgba = PX.apply_transfer(ctx, rgba).astype(np.float64)
     return rgba
 
 

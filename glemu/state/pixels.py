@@ -32,7 +32,10 @@ class PixelStoreState:
 
 @dataclass
 class PixelState:
-    """GL_PIXEL_MODE_BIT, the part glemu emulates (glPixelZoom, section 3.6.4)."""
+    """GL_PIXEL_MODE_BIT, the part glemu emulates: glPixelZoom and the colour scale and bias
+    of glPixelTransfer (section 3.6.4)."""
 
     zoom_x: float = 1.0
     zoom_y: float = 1.0
+    scale: tuple[float, float, float, float] = (1.0, 1.0, 1.0, 1.0)
+    bias: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
