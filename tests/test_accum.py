@@ -84,3 +84,23 @@ def test_no_accumulation_buffer_by_default():
         assert int(G.glGetIntegerv(G.GL_ACCUM_GREEN_BITS)) == 0
     finally:
         ctx.release()
+
+
+def test_multisampled_read_with_the_scissor_test_on_resolves_everything():
+    """Blits are scissored: the resolve before a read must not be (a shared-code fix)."""
+    ctx = glemu.Context(16, 16, samples=4)
+    try:
+        G.glClearColor(1.0, 0.0, 0.0, 1.0)
+        G.glClear(G.GL_COLOR_BUFFER_BIT)
+        G.glEnable(G.GL_SCISSOR_TEST)
+        G.glScissor(0, 0, 4, 4)
+        G.glClearColor(0.0, 1.0, 0.0, 1.0)
+        G.glClear(G.GL_COLOR_BUFFER_BIT)
+        frame = ctx.read_pixels()
+        assert tuple(frame[0, 15]) == (255, 0, 0, 255)
+        assert tuple(frame[15, 0]) == (0, 255, 0, 255)
+        G.glClearColor(0.0, 0.0, 1.0, 1.0)
+        G.glClear(G.GL_COLOR_BUFFER_BIT)  # the scissor test still on after the read
+        assert tuple(ctx.read_pixels()[0, 15]) == (255, 0, 0, 255)
+    finally:
+        ctx.release()

@@ -25,7 +25,7 @@ GL_RGBA8, GL_RGB8, GL_DEPTH24_STENCIL8, GL_DEPTH_COMPONENT24 = 0x8058, 0x8051, 0
 GL_STENCIL_INDEX8, GL_DEPTH_COMPONENT32 = 0x8D48, 0x81A7
 GL_FRAMEBUFFER_COMPLETE = 0x8CD5
 GL_COLOR_BUFFER_BIT, GL_DEPTH_BUFFER_BIT, GL_STENCIL_BUFFER_BIT = 0x4000, 0x100, 0x400
-GL_NEAREST = 0x2600
+GL_NEAREST, GL_SCISSOR_TEST = 0x2600, 0x0C11
 GL_PACK_ALIGNMENT = 0x0D05
 
 
@@ -102,11 +102,18 @@ class Framebuffer:
         """Make the single-sample copy current (multisampled framebuffers) and return it."""
         if self.samples:
             raw = self.raw
+            # Blits are scissored: resolve the whole buffer, leaving the scissor test as the
+            # pipeline state set it.
+            scissor = ctypes.c_int(0)
+            raw.glGetIntegerv(GL_SCISSOR_TEST, ctypes.byref(scissor))
+            raw.glDisable(GL_SCISSOR_TEST)
             raw.glBindFramebuffer(GL_READ_FRAMEBUFFER, self.draw_fbo)
             raw.glBindFramebuffer(GL_DRAW_FRAMEBUFFER, self.resolve_fbo)
             raw.glBlitFramebuffer(0, 0, self.width, self.height, 0, 0, self.width, self.height,
                                   GL_COLOR_BUFFER_BIT, GL_NEAREST)
             raw.glBindFramebuffer(GL_FRAMEBUFFER, self.draw_fbo)
+            if scissor.value:
+                raw.glEnable(GL_SCISSOR_TEST)
         return self.resolve_fbo
 
     def read(self, x: int, y: int, w: int, h: int, fmt: int, gltype: int,
