@@ -14,6 +14,7 @@ from glemu import _enums as E
 from glemu import extensions as X
 from glemu.commands import enable as EN
 from glemu.commands.errors import invalid_enum
+from glemu.render.accum import ACCUM_BITS
 from glemu.state import transform as TS
 
 GL = E
@@ -121,6 +122,10 @@ def _getters() -> dict[int, Callable]:
     col = lambda c: c.state.color  # noqa: E731
     add("GL_COLOR_CLEAR_VALUE", lambda c: col(c).clear_color)
     add("GL_COLOR_WRITEMASK", lambda c: col(c).color_mask)
+    add("GL_INDEX_CLEAR_VALUE", lambda c: (col(c).clear_index,))
+    # An unsigned mask read as a GLint, as Mesa returns it (all bits set: -1).
+    add("GL_INDEX_WRITEMASK", lambda c: (col(c).index_mask - ((col(c).index_mask >> 31) << 32),))
+    add("GL_CURRENT_INDEX", lambda c: (cur(c).index,))
     add("GL_ALPHA_TEST_FUNC", lambda c: (col(c).alpha_func,))
     add("GL_ALPHA_TEST_REF", lambda c: (col(c).alpha_ref,))
     add("GL_BLEND_SRC", lambda c: (col(c).blend_src_rgb,))
@@ -151,7 +156,10 @@ def _getters() -> dict[int, Callable]:
     add("GL_DEPTH_BITS", lambda c: (fb(c).depth_bits,))
     add("GL_STENCIL_BITS", lambda c: (8 if fb(c).stencil else 0,))
     for name in ("GL_ACCUM_RED_BITS", "GL_ACCUM_GREEN_BITS", "GL_ACCUM_BLUE_BITS",
-                 "GL_ACCUM_ALPHA_BITS", "GL_INDEX_BITS", "GL_AUX_BUFFERS"):
+                 "GL_ACCUM_ALPHA_BITS"):
+        add(name, lambda c: (ACCUM_BITS if fb(c).accum is not None else 0,))
+    add("GL_ACCUM_CLEAR_VALUE", lambda c: c.state.accum.clear)
+    for name in ("GL_INDEX_BITS", "GL_AUX_BUFFERS"):
         add(name, lambda c: (0,))
     add("GL_DOUBLEBUFFER", lambda c: (c.double_buffered,))
     add("GL_STEREO", lambda c: (False,))
@@ -181,6 +189,14 @@ def _getters() -> dict[int, Callable]:
         g[code] = lambda c, code=code: (PX.store_value(c, code),)
     add("GL_ZOOM_X", lambda c: (c.state.pixel.zoom_x,))
     add("GL_ZOOM_Y", lambda c: (c.state.pixel.zoom_y,))
+    for code in PX._SCALE_BIAS:
+        g[code] = lambda c, code=code: (PX.transfer_value(c, code),)
+    add("GL_MAP_COLOR", lambda c: (False,))
+    add("GL_MAP_STENCIL", lambda c: (False,))
+    add("GL_INDEX_SHIFT", lambda c: (0,))
+    add("GL_INDEX_OFFSET", lambda c: (0,))
+    add("GL_DEPTH_SCALE", lambda c: (1.0,))
+    add("GL_DEPTH_BIAS", lambda c: (0.0,))
     # hints
     for name in ("GL_PERSPECTIVE_CORRECTION_HINT", "GL_POINT_SMOOTH_HINT", "GL_LINE_SMOOTH_HINT",
                  "GL_POLYGON_SMOOTH_HINT", "GL_FOG_HINT", "GL_GENERATE_MIPMAP_HINT",
@@ -227,7 +243,7 @@ MATRIX_PNAMES = {int(getattr(E, n)) for n in (
 #: pnames whose values are colours (integer queries map them as section 6.1.2 says).
 COLOR_PNAMES = {int(getattr(E, n)) for n in (
     "GL_CURRENT_COLOR", "GL_CURRENT_RASTER_COLOR", "GL_LIGHT_MODEL_AMBIENT", "GL_COLOR_CLEAR_VALUE",
-    "GL_FOG_COLOR", "GL_BLEND_COLOR", "GL_DEPTH_CLEAR_VALUE", "GL_ALPHA_TEST_REF",
+    "GL_ACCUM_CLEAR_VALUE", "GL_FOG_COLOR", "GL_BLEND_COLOR", "GL_DEPTH_CLEAR_VALUE", "GL_ALPHA_TEST_REF",
     "GL_CURRENT_NORMAL", "GL_DEPTH_RANGE")}
 
 
