@@ -338,7 +338,7 @@ def test_not_emulated_function_raises_naming_it(diff):
     import glemu.GL as G
 
     diff.glemu.reset()
-    for name, args in (("glEvalMesh1", (G.GL_LINE, 0, 10)), ("glMap1f", (0, 0, 1, 3, 2, [])),
+    for name, args in (("glPassThrough", (1.0,)), ("glInitNames", ()),
                        ("glAccum", (G.GL_ACCUM, 1.0))):
         with pytest.raises(NotEmulatedError) as info:
             getattr(G, name)(*args)

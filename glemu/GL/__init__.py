@@ -9,6 +9,7 @@ from glemu.error import GLError, NullFunctionError  # noqa: F401
 from glemu.extensions import *  # noqa: F401,F403
 from glemu.GL._arrays import *  # noqa: F401,F403
 from glemu.GL._attrib import *  # noqa: F401,F403
+from glemu.GL._eval import *  # noqa: F401,F403
 from glemu.GL._immediate import *  # noqa: F401,F403
 from glemu.GL._lists import *  # noqa: F401,F403
 from glemu.GL._pixels import *  # noqa: F401,F403

@@ -28,6 +28,7 @@ _GROUPS = [
     (int(E.GL_LIST_BIT), ("lists",)),
     (int(E.GL_TEXTURE_BIT), ("texture",)),
     (int(E.GL_PIXEL_MODE_BIT), ("pixel",)),
+    (int(E.GL_EVAL_BIT), ("eval",)),
 ]
 _TRANSFORM_FIELDS = ("matrix_mode", "normalize", "rescale_normal", "clip_planes", "clip_enabled")
 _VIEWPORT_FIELDS = ("viewport", "depth_range")

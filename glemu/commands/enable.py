@@ -9,6 +9,7 @@ from glemu import _enums as E
 from glemu.commands.errors import invalid_enum
 from glemu.error import NotEmulatedError
 from glemu.state import GLState, next_serial
+from glemu.state.evaluators import MAP1_TARGETS, MAP2_TARGETS
 
 
 def _attr(group: str, name: str, bump: str | None = None):
@@ -67,6 +68,16 @@ def _multisample():
     return get, set_
 
 
+def _map(target: int):
+    def get(s: GLState) -> bool:
+        return s.eval.enabled[target]
+
+    def set_(s: GLState, v: bool) -> None:
+        s.eval.enabled[target] = v
+
+    return get, set_
+
+
 CAPABILITIES: dict[int, tuple[Callable, Callable]] = {
     int(E.GL_LIGHTING): _attr("lighting", "enabled", "lighting"),
     int(E.GL_COLOR_MATERIAL): _attr("lighting", "color_material", "lighting"),
@@ -87,7 +98,10 @@ CAPABILITIES: dict[int, tuple[Callable, Callable]] = {
     int(E.GL_FOG): _attr("fog", "enabled"),
     int(E.GL_TEXTURE_2D): _unit("enabled_2d"),
     int(E.GL_MULTISAMPLE): _multisample(),
+    int(E.GL_AUTO_NORMAL): _attr("eval", "auto_normal"),
 }
+for _t in (*MAP1_TARGETS, *MAP2_TARGETS):  # section 5.1: the evaluator maps
+    CAPABILITIES[_t] = _map(_t)
 for _i in range(8):
     CAPABILITIES[int(E.GL_LIGHT0) + _i] = _light(_i)
     CAPABILITIES[int(E.GL_CLIP_PLANE0) + _i] = _clip(_i)
@@ -98,13 +112,7 @@ NOT_EMULATED = {
     int(getattr(E, n)): n for n in (
         "GL_LINE_STIPPLE", "GL_POLYGON_STIPPLE", "GL_POINT_SMOOTH", "GL_POLYGON_SMOOTH",
         "GL_TEXTURE_1D", "GL_TEXTURE_3D", "GL_TEXTURE_CUBE_MAP", "GL_TEXTURE_GEN_S",
-        "GL_TEXTURE_GEN_T", "GL_TEXTURE_GEN_R", "GL_TEXTURE_GEN_Q", "GL_AUTO_NORMAL",
-        "GL_MAP1_COLOR_4", "GL_MAP1_INDEX", "GL_MAP1_NORMAL", "GL_MAP1_TEXTURE_COORD_1",
-        "GL_MAP1_TEXTURE_COORD_2", "GL_MAP1_TEXTURE_COORD_3", "GL_MAP1_TEXTURE_COORD_4",
-        "GL_MAP1_VERTEX_3", "GL_MAP1_VERTEX_4", "GL_MAP2_COLOR_4", "GL_MAP2_INDEX",
-        "GL_MAP2_NORMAL", "GL_MAP2_TEXTURE_COORD_1", "GL_MAP2_TEXTURE_COORD_2",
-        "GL_MAP2_TEXTURE_COORD_3", "GL_MAP2_TEXTURE_COORD_4", "GL_MAP2_VERTEX_3",
-        "GL_MAP2_VERTEX_4", "GL_COLOR_SUM", "GL_INDEX_LOGIC_OP", "GL_SAMPLE_ALPHA_TO_COVERAGE",
+        "GL_TEXTURE_GEN_T", "GL_TEXTURE_GEN_R", "GL_TEXTURE_GEN_Q", "GL_COLOR_SUM", "GL_INDEX_LOGIC_OP", "GL_SAMPLE_ALPHA_TO_COVERAGE",
         "GL_SAMPLE_ALPHA_TO_ONE", "GL_SAMPLE_COVERAGE", "GL_COLOR_TABLE", "GL_CONVOLUTION_1D",
         "GL_CONVOLUTION_2D", "GL_SEPARABLE_2D", "GL_HISTOGRAM", "GL_MINMAX",
         "GL_POST_CONVOLUTION_COLOR_TABLE", "GL_POST_COLOR_MATRIX_COLOR_TABLE",

@@ -52,6 +52,12 @@ def _getters() -> dict[int, Callable]:
     add("GL_MAX_VIEWPORT_DIMS", lambda c: (16384, 16384))
     add("GL_MAX_CLIP_PLANES", lambda c: (TS.MAX_CLIP_PLANES,))
     add("GL_MAX_LIGHTS", lambda c: (8,))
+    # Evaluators (section 5.1, Table 6.41).
+    add("GL_MAX_EVAL_ORDER", lambda c: (30,))
+    add("GL_MAP1_GRID_DOMAIN", lambda c: c.state.eval.grid1[1:])
+    add("GL_MAP1_GRID_SEGMENTS", lambda c: c.state.eval.grid1[:1])
+    add("GL_MAP2_GRID_DOMAIN", lambda c: (*c.state.eval.grid2[1:3], *c.state.eval.grid2[4:]))
+    add("GL_MAP2_GRID_SEGMENTS", lambda c: (c.state.eval.grid2[0], c.state.eval.grid2[3]))
     add("GL_MAX_LIST_NESTING", lambda c: (64,))
     add("GL_MAX_ATTRIB_STACK_DEPTH", lambda c: (16,))
     add("GL_MAX_CLIENT_ATTRIB_STACK_DEPTH", lambda c: (16,))

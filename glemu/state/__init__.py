@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from glemu.state.current import CurrentState
+from glemu.state.evaluators import EvalState, Maps
 from glemu.state.fragment import (
     ColorBufferState,
     DepthState,
@@ -58,6 +59,8 @@ class GLState:
     pixel: PixelState = field(default_factory=PixelState)
     hints: HintState = field(default_factory=HintState)
     lists: ListState = field(default_factory=ListState)
+    eval: EvalState = field(default_factory=EvalState)
+    maps: Maps = field(default_factory=Maps)
     multisample: bool = True
     #: Bumped whenever per-fragment state changes (fog, alpha reference, env colour ...).
     fragment_serial: int = 0
