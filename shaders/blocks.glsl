@@ -26,6 +26,8 @@ layout(std140) uniform Transform {
     mat4 u_texture_matrix;
     vec4 u_clip_plane[8];   // eye space
     vec4 u_transform_misc;  // x: GL_RESCALE_NORMAL factor, y: point size
+    vec4 u_texgen_object[4];  // GL_OBJECT_PLANE of S, T, R, Q
+    vec4 u_texgen_eye[4];     // GL_EYE_PLANE of S, T, R, Q (already times the inverse modelview)
 };
 
 layout(std140) uniform Lighting {

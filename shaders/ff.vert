@@ -57,6 +57,40 @@ Material glemu_vertex_material(int face) {
 #endif
 }
 
+#ifdef TEXGEN
+// Texture coordinate generation (section 2.11.4), as Mesa's ffvertex_prog.c builds it.
+// ``mode``: 1 GL_OBJECT_LINEAR, 2 GL_EYE_LINEAR, 3 GL_SPHERE_MAP, 4 GL_REFLECTION_MAP,
+// 5 GL_NORMAL_MAP; 0 keeps the current coordinate.
+float glemu_texgen(int mode, int i, vec4 eye, vec3 n, vec3 r, vec2 sphere, float current) {
+    if (mode == 1) return dot(u_texgen_object[i], in_position);
+    if (mode == 2) return dot(u_texgen_eye[i], eye);
+    if (mode == 3) return sphere[i];
+    if (mode == 4) return r[i];
+    if (mode == 5) return n[i];
+    return current;
+}
+
+vec4 glemu_texgen_coords(vec4 eye) {
+    vec3 n = vec3(0.0);
+    vec3 r = vec3(0.0);
+    vec2 sphere = vec2(0.0);
+#if TEXGEN_S >= 3 || TEXGEN_T >= 3 || TEXGEN_R >= 3
+    n = glemu_eye_normal();
+    vec3 u = normalize(eye.xyz);
+    float nu = dot(n, u);
+    r = u - (nu + nu) * n;
+    vec3 m = r + vec3(0.0, 0.0, 1.0);
+    float inv_m = inversesqrt(dot(m, m)) * 0.5;
+    sphere = r.xy * inv_m + 0.5;
+#endif
+    vec4 tc = in_texcoord;
+    return vec4(glemu_texgen(TEXGEN_S, 0, eye, n, r, sphere, tc.x),
+                glemu_texgen(TEXGEN_T, 1, eye, n, r, sphere, tc.y),
+                glemu_texgen(TEXGEN_R, 2, eye, n, r, sphere, tc.z),
+                glemu_texgen(TEXGEN_Q, 3, eye, n, r, sphere, tc.w));
+}
+#endif
+
 void main() {
     vec4 eye = u_modelview * in_position;
     gl_Position = u_projection * eye;
@@ -103,7 +137,11 @@ void main() {
     v_out.front2 = vec4(0.0);
     v_out.back2 = vec4(0.0);
 #endif
+#ifdef TEXGEN
+    v_out.texcoord = u_texture_matrix * glemu_texgen_coords(eye);
+#else
     v_out.texcoord = u_texture_matrix * in_texcoord;
+#endif
     v_out.fogcoord = abs(eye.z);
 #if CLIP_PLANE_MASK != 0
     for (int i = 0; i < 8; ++i) {

@@ -10,11 +10,11 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from core_support import error_codes
 from OpenGL import GL as PGL
-from OpenGL.error import GLError as PGLError
+from test_texture import make_texture
 
 import glemu.GL as EG
-from glemu.error import GLError
 
 CURVE = [[-4.0, -4.0, 0.0], [-2.0, 4.0, 0.0], [2.0, -4.0, 0.0], [4.0, 4.0, 0.0]]
 SURF = [[[-1.5, -1.5, 4.0], [-0.5, -1.5, 2.0], [0.5, -1.5, -1.0], [1.5, -1.5, 2.0]],
@@ -199,12 +199,7 @@ def test_texture_map(diff):
     """The Red Book's texturesurf: GL_MAP2_TEXTURE_COORD_2 over a checker texture."""
     def scene(gl):
         surf_view(gl)
-        tex = gl.glGenTextures(1)
-        gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
-        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
-        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
-        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 8, 8, 0, gl.GL_RGBA,
-                        gl.GL_UNSIGNED_BYTE, CHECKER)
+        tex = make_texture(gl, CHECKER)
         gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_DECAL)
         gl.glEnable(gl.GL_TEXTURE_2D)
         gl.glMap2f(gl.GL_MAP2_TEXTURE_COORD_2, 0.0, 1.0, 0.0, 1.0, TEXPTS)
@@ -412,14 +407,6 @@ def test_enables_and_grid_queries(diff):
 
 
 # -- errors -------------------------------------------------------------------------------------
-def _err(gl, err_cls, fn):
-    try:
-        fn()
-    except err_cls as e:
-        return int(e.err)
-    return int(gl.glGetError())
-
-
 P4 = [[0.0, 0.0, 0.0], [1.0, 1.0, 0.0]]
 ERRORS = {
     "map1_u1_eq_u2": lambda gl: gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.5, 0.5, P4),
@@ -448,9 +435,7 @@ ERRORS = {
 
 @pytest.mark.parametrize("case", sorted(ERRORS))
 def test_errors_match_mesa(diff, case):
-    out = []
-    diff.mesa.render(lambda: out.append(_err(PGL, PGLError, lambda: ERRORS[case](PGL))))
-    diff.glemu.reset()
-    ours = _err(EG, GLError, lambda: ERRORS[case](EG))
-    assert ours == out[0], f"glemu 0x{ours:X}, Mesa 0x{out[0]:X}"
-    assert (ours == 0) == (case == "map_ok")
+    """The error on Mesa, and on glemu both raised (ERROR_CHECKING) and recorded."""
+    mesa, raised, recorded = error_codes(diff, ERRORS[case])
+    assert raised == recorded == mesa, f"glemu 0x{raised:X} / 0x{recorded:X}, Mesa 0x{mesa:X}"
+    assert (mesa == 0) == (case == "map_ok")

@@ -16,6 +16,7 @@ from glemu.GL._pixels import *  # noqa: F401,F403
 from glemu.GL._query import *  # noqa: F401,F403
 from glemu.GL._state import *  # noqa: F401,F403
 from glemu.GL._texture import *  # noqa: F401,F403
+from glemu.GL._texgen import *  # noqa: F401,F403
 from glemu.GL import _not_emulated
 
 globals().update(_not_emulated.missing(globals()))

@@ -58,6 +58,17 @@ def _unit(name: str):
     return get, set_
 
 
+def _texgen(i: int):
+    def get(s: GLState) -> bool:
+        return s.texture.units[s.texture.active].gen_enabled[i]
+
+    def set_(s: GLState, v: bool) -> None:
+        unit = s.texture.units[s.texture.active]
+        unit.gen_enabled = unit.gen_enabled[:i] + (v,) + unit.gen_enabled[i + 1:]
+
+    return get, set_
+
+
 def _multisample():
     def get(s: GLState) -> bool:
         return s.multisample
@@ -100,6 +111,8 @@ CAPABILITIES: dict[int, tuple[Callable, Callable]] = {
     int(E.GL_MULTISAMPLE): _multisample(),
     int(E.GL_AUTO_NORMAL): _attr("eval", "auto_normal"),
 }
+for _i in range(4):  # GL_TEXTURE_GEN_S .. Q (section 2.11.4)
+    CAPABILITIES[int(E.GL_TEXTURE_GEN_S) + _i] = _texgen(_i)
 for _t in (*MAP1_TARGETS, *MAP2_TARGETS):  # section 5.1: the evaluator maps
     CAPABILITIES[_t] = _map(_t)
 for _i in range(8):
@@ -111,8 +124,7 @@ for _i in range(8):
 NOT_EMULATED = {
     int(getattr(E, n)): n for n in (
         "GL_LINE_STIPPLE", "GL_POLYGON_STIPPLE", "GL_POINT_SMOOTH", "GL_POLYGON_SMOOTH",
-        "GL_TEXTURE_1D", "GL_TEXTURE_3D", "GL_TEXTURE_CUBE_MAP", "GL_TEXTURE_GEN_S",
-        "GL_TEXTURE_GEN_T", "GL_TEXTURE_GEN_R", "GL_TEXTURE_GEN_Q", "GL_COLOR_SUM", "GL_INDEX_LOGIC_OP", "GL_SAMPLE_ALPHA_TO_COVERAGE",
+        "GL_TEXTURE_1D", "GL_TEXTURE_3D", "GL_TEXTURE_CUBE_MAP", "GL_COLOR_SUM", "GL_INDEX_LOGIC_OP", "GL_SAMPLE_ALPHA_TO_COVERAGE",
         "GL_SAMPLE_ALPHA_TO_ONE", "GL_SAMPLE_COVERAGE", "GL_COLOR_TABLE", "GL_CONVOLUTION_1D",
         "GL_CONVOLUTION_2D", "GL_SEPARABLE_2D", "GL_HISTOGRAM", "GL_MINMAX",
         "GL_POST_CONVOLUTION_COLOR_TABLE", "GL_POST_COLOR_MATRIX_COLOR_TABLE",

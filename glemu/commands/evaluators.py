@@ -141,7 +141,7 @@ def horner_surf(cn: np.ndarray, u: np.ndarray, v: np.ndarray) -> np.ndarray:
 def de_casteljau_surf(cn: np.ndarray, u: np.ndarray, v: np.ndarray):
     """Point and (unscaled) partial derivative directions, as _math_de_casteljau_surf: linear
     steps in u then v down to a bilinear patch, then the last bilinear step."""
-    uo, vo, dim = cn.shape
+    uo, vo = cn.shape[:2]
     if uo == 1:
         cn = np.concatenate((cn, cn), axis=0)
     if vo == 1:

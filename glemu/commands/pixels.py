@@ -257,7 +257,13 @@ def raster_pos(ctx, x, y, z, w) -> None:
         cur.raster_color = ctx.renderer.pixels.lit_color(obj, cur.normal, cur.color)
     else:
         cur.raster_color = tuple(float(c) for c in cur.color)
-    cur.raster_texcoord = tuple(float(c) for c in _transform(t.texture.top, cur.texcoord))
+    texcoord = cur.texcoord
+    unit = st.texture.units[0]
+    if any(unit.gen_enabled):  # generated as for a vertex (section 2.11.4)
+        from glemu.commands.texgen import generate
+
+        texcoord = generate(ctx, unit, obj, eye, cur.normal)
+    cur.raster_texcoord = tuple(float(c) for c in _transform(t.texture.top, texcoord))
     cur.raster_valid = True
 
 

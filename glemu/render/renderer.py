@@ -24,6 +24,7 @@ from glemu.render.shader_key import (
     SMOOTH,
     TEX_ENV_CODES,
     ShaderKey,
+    texgen_codes,
 )
 from glemu.render.textures import TextureManager, clamp_code, is_complete
 from glemu.state import GLState
@@ -77,6 +78,9 @@ class Renderer:
         st = self.state
         lt = st.lighting
         tex_key, tex = self._texture_key()
+        texgen = texgen_codes(st.texture.units[0]) if tex_key is not None else (0, 0, 0, 0)
+        # Sphere, reflection and normal maps use the eye normal, as lighting does.
+        gen_normal = any(c >= 3 for c in texgen)
         clip_mask = 0
         for i, on in enumerate(st.transform.clip_enabled):
             if on:
@@ -101,6 +105,7 @@ class Renderer:
                 shade=shade,
                 per_vertex_material=per_vertex_material,
                 texture=tex_key,
+                texgen=texgen,
                 fog=FOG_CODES[st.fog.mode] if st.fog.enabled else 0,
                 alpha_func=ALPHA_CODES.get(st.color.alpha_func, 0) if st.color.alpha_test else 0,
                 clip_mask=clip_mask,
@@ -109,8 +114,12 @@ class Renderer:
             )
         else:
             key = ShaderKey(
+                normalize=gen_normal and st.transform.normalize,
+                rescale_normal=(gen_normal and st.transform.rescale_normal
+                                and not st.transform.normalize),
                 shade=shade,
                 texture=tex_key,
+                texgen=texgen,
                 fog=FOG_CODES[st.fog.mode] if st.fog.enabled else 0,
                 alpha_func=ALPHA_CODES.get(st.color.alpha_func, 0) if st.color.alpha_test else 0,
                 clip_mask=clip_mask,
@@ -124,7 +133,7 @@ class Renderer:
         st = self.state
         t = st.transform
         tkey = (t.modelview.serial, t.projection.serial, t.texture.serial, t.clip_serial,
-                st.point.size)
+                st.point.size, st.texture.units[0].gen_serial)
         if self._uploaded[0] != tkey:
             self._ubo[0].write(uniforms.transform_block(st))
             self._uploaded[0] = tkey

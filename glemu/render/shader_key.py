@@ -13,10 +13,18 @@ from dataclasses import dataclass
 SMOOTH, FLAT, PHONG = 0, 1, 2
 # Texture environment modes (TEX_ENV in ff.frag) and base formats (TEX_FORMAT).
 TEX_ENV_CODES = {0x1E01: 1, 0x2100: 2, 0x2101: 3, 0x0BE2: 4, 0x0104: 5}  # REPLACE MODULATE DECAL BLEND ADD
+#: glTexGen modes -> TEXGEN_x codes (ff.vert): OBJECT_LINEAR EYE_LINEAR SPHERE_MAP REFLECTION_MAP
+#: NORMAL_MAP.
+TEXGEN_CODES = {0x2401: 1, 0x2400: 2, 0x2402: 3, 0x8512: 4, 0x8511: 5}
 FOG_CODES = {0x2601: 1, 0x0800: 2, 0x0801: 3}  # LINEAR, EXP, EXP2
 ALPHA_CODES = {0x0200: 1, 0x0201: 2, 0x0202: 3, 0x0203: 4, 0x0204: 5, 0x0205: 6, 0x0206: 7}
 _CM_NAMES = {"ambient": "AMBIENT", "diffuse": "DIFFUSE", "specular": "SPECULAR",
              "emission": "EMISSION"}
+
+
+def texgen_codes(unit) -> tuple[int, int, int, int]:
+    """The TEXGEN_S..Q codes of a texture unit: 0 where generation is off."""
+    return tuple(TEXGEN_CODES[m] if on else 0 for m, on in zip(unit.gen_modes, unit.gen_enabled))
 
 
 @dataclass(frozen=True)
@@ -36,6 +44,8 @@ class ShaderKey:
     per_vertex_material: bool = False
     #: (TEX_ENV code, TEX_FORMAT code, TEX_CLAMP code) when 2D texturing is on, else None.
     texture: tuple[int, int, int] | None = None
+    #: TEXGEN_S..Q codes (glemu.commands.texgen.MODE_CODES, 0: off) while texturing.
+    texgen: tuple[int, int, int, int] = (0, 0, 0, 0)
     fog: int = 0
     alpha_func: int = 0
     clip_mask: int = 0
@@ -62,12 +72,16 @@ class ShaderKey:
                 d["MIRROR_SPECULAR"] = "1"
             for face, attr in self.color_material:
                 d[f"CM_{'BACK' if face else 'FRONT'}_{_CM_NAMES[attr]}"] = "1"
-            if self.normalize:
-                d["NORMALIZE"] = "1"
-            if self.rescale_normal:
-                d["RESCALE_NORMAL"] = "1"
             if self.per_vertex_material:
                 d["PER_VERTEX_MATERIAL"] = "1"
+        if self.normalize:
+            d["NORMALIZE"] = "1"
+        if self.rescale_normal:
+            d["RESCALE_NORMAL"] = "1"
+        if any(self.texgen):
+            d["TEXGEN"] = "1"
+            for c, code in zip("STRQ", self.texgen):
+                d[f"TEXGEN_{c}"] = str(code)
         d["LIGHT_COUNT"] = str(len(self.lights) if self.lighting else 0)
         if self.shade == FLAT:
             d["FLAT"] = "1"

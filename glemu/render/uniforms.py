@@ -17,7 +17,7 @@ _ZERO4 = (0.0, 0.0, 0.0, 0.0)
 _F4 = struct.Struct("4f")
 _LIGHT = struct.Struct("28f")
 _MATERIAL = struct.Struct("20f")
-TRANSFORM_SIZE = 4 * 64 + 8 * 16 + 16
+TRANSFORM_SIZE = 4 * 64 + 8 * 16 + 16 + 8 * 16
 LIGHTING_SIZE = 16 + 8 * 112 + 2 * 80
 FRAGMENT_SIZE = 5 * 16
 
@@ -41,9 +41,11 @@ def transform_block(state: GLState) -> bytes:
     rescale = 1.0 / r if r > 0.0 else 1.0
     planes = b"".join(_F4.pack(*p) for p in t.clip_planes)
     misc = _F4.pack(rescale, aliased_point_size(state.point.size), 0.0, 0.0)
+    unit = state.texture.units[0]
+    texgen = b"".join(_F4.pack(*p) for p in (*unit.object_planes, *unit.eye_planes))
     # glm's to_bytes() is column-major, as GL wants (bytes(m) would be row-major).
     return b"".join((mv.to_bytes(), t.projection.top.to_bytes(), nm.to_bytes(),
-                     t.texture.top.to_bytes(), planes, misc))
+                     t.texture.top.to_bytes(), planes, misc, texgen))
 
 
 def _light_bytes(L: Light) -> bytes:

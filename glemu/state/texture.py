@@ -8,6 +8,7 @@ import numpy as np
 
 GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT, GL_MODULATE = 0x2702, 0x2601, 0x2901, 0x2100
 GL_LUMINANCE = 0x1909
+GL_EYE_LINEAR = 0x2400
 
 
 @dataclass
@@ -80,6 +81,15 @@ class TextureUnit:
     env_mode: int = GL_MODULATE
     env_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
     gen_enabled: tuple[bool, bool, bool, bool] = (False, False, False, False)
+    #: Texture coordinate generation (section 2.11.4, Table 6.22), per coordinate S, T, R, Q:
+    #: the mode, the object plane and the eye plane (stored as transformed by the inverse
+    #: modelview at the glTexGen call).  ``gen_serial`` changes with the planes.
+    gen_modes: tuple[int, int, int, int] = (GL_EYE_LINEAR,) * 4
+    object_planes: tuple = ((1.0, 0.0, 0.0, 0.0), (0.0, 1.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0),
+                            (0.0, 0.0, 0.0, 0.0))
+    eye_planes: tuple = ((1.0, 0.0, 0.0, 0.0), (0.0, 1.0, 0.0, 0.0), (0.0, 0.0, 0.0, 0.0),
+                         (0.0, 0.0, 0.0, 0.0))
+    gen_serial: int = 0
 
 
 @dataclass
