@@ -9,6 +9,7 @@ from glemu.error import GLError, NullFunctionError  # noqa: F401
 from glemu.extensions import *  # noqa: F401,F403
 from glemu.GL._arrays import *  # noqa: F401,F403
 from glemu.GL._attrib import *  # noqa: F401,F403
+from glemu.GL._eval import *  # noqa: F401,F403
 from glemu.GL._immediate import *  # noqa: F401,F403
 from glemu.GL._lists import *  # noqa: F401,F403
 from glemu.GL._pixels import *  # noqa: F401,F403
@@ -16,6 +17,7 @@ from glemu.GL._query import *  # noqa: F401,F403
 from glemu.GL._select import *  # noqa: F401,F403
 from glemu.GL._state import *  # noqa: F401,F403
 from glemu.GL._texture import *  # noqa: F401,F403
+from glemu.GL._texgen import *  # noqa: F401,F403
 from glemu.GL import _not_emulated
 
 globals().update(_not_emulated.missing(globals()))

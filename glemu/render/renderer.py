@@ -27,6 +27,7 @@ from glemu.render.shader_key import (
     SMOOTH,
     TEX_ENV_CODES,
     ShaderKey,
+    texgen_codes,
 )
 from glemu.render.textures import TextureManager, clamp_code, is_complete
 from glemu.state import GLState
@@ -104,22 +105,27 @@ class Renderer:
         st = self.state
         lt = st.lighting
         tex_key, tex = self._texture_key()
+        texgen = texgen_codes(st.texture.units[0]) if tex_key is not None else (0, 0, 0, 0)
         t, fog, color = st.transform, st.fog, st.color
         raw = (lt.enabled and self._light_facts(lt), lt.shade_model, per_vertex_material,
                tex_key, fog.enabled and fog.mode, color.alpha_test and color.alpha_func,
                tuple(t.clip_enabled), t.normalize, t.rescale_normal, poly_output, poly_faces,
-               points and (st.point.smooth or 2), filled and st.polygon.stipple, stippled_lines)
+               points and (st.point.smooth or 2), filled and st.polygon.stipple, stippled_lines,
+               texgen)
         key = self._keys.get(raw)
         if key is None:
             key = self._keys[raw] = self._build_key(tex_key, per_vertex_material, poly_output,
-                                                    poly_faces, points, filled, stippled_lines)
+                                                    poly_faces, points, filled, stippled_lines,
+                                                    texgen)
         return key, tex
 
     def _build_key(self, tex_key, per_vertex_material: bool, poly_output: int,
                    poly_faces: int, points: bool, filled: bool,
-                   stippled_lines: bool) -> ShaderKey:
+                   stippled_lines: bool, texgen: tuple) -> ShaderKey:
         st = self.state
         lt = st.lighting
+        # Sphere, reflection and normal maps use the eye normal, as lighting does.
+        gen_normal = any(c >= 3 for c in texgen)
         clip_mask = 0
         for i, on in enumerate(st.transform.clip_enabled):
             if on:
@@ -144,6 +150,7 @@ class Renderer:
                 shade=shade,
                 per_vertex_material=per_vertex_material,
                 texture=tex_key,
+                texgen=texgen,
                 fog=FOG_CODES[st.fog.mode] if st.fog.enabled else 0,
                 alpha_func=ALPHA_CODES.get(st.color.alpha_func, 0) if st.color.alpha_test else 0,
                 clip_mask=clip_mask,
@@ -152,8 +159,12 @@ class Renderer:
             )
         else:
             key = ShaderKey(
+                normalize=gen_normal and st.transform.normalize,
+                rescale_normal=(gen_normal and st.transform.rescale_normal
+                                and not st.transform.normalize),
                 shade=shade,
                 texture=tex_key,
+                texgen=texgen,
                 fog=FOG_CODES[st.fog.mode] if st.fog.enabled else 0,
                 alpha_func=ALPHA_CODES.get(st.color.alpha_func, 0) if st.color.alpha_test else 0,
                 clip_mask=clip_mask,
@@ -175,7 +186,7 @@ class Renderer:
         st = self.state
         t = st.transform
         tkey = (t.modelview.serial, t.projection.serial, t.texture.serial, t.clip_serial,
-                st.point.size, t.viewport)  # the smooth size comes from st.point.size too
+                st.point.size, t.viewport, st.texture.units[0].gen_serial)
         if self._uploaded[0] != tkey:
             self._ubo[0].write(uniforms.transform_block(st))
             self._uploaded[0] = tkey
