@@ -1,25 +1,44 @@
 """The benchmark suite runs: every workload, a few frames, small sizes (no timing assertions -
-the figures depend on the machine; this keeps the suite from rotting)."""
+the figures depend on the machine; this keeps the suite from rotting).
+
+The suite runs as its command, ``python -m benchmarks.run --quick``, in a subprocess: it makes
+and destroys many GL contexts (Mesa through PyOpenGL, glemu, plain moderngl), which is its own
+business and no other test's.
+"""
 from __future__ import annotations
 
 import json
+import os
+import subprocess
+import sys
+from pathlib import Path
 
 import pytest
 
-from benchmarks import harness, run
-from benchmarks.workloads import WORKLOADS, Params
+from benchmarks import run
+from benchmarks.workloads import WORKLOADS
 
-SMALL = Params(scale=0.02, size=48, soak_frames=60, soak_check_at=20)
+ROOT = Path(__file__).resolve().parent.parent
+SOAK_FRAMES = 60
 
 
 @pytest.fixture(scope="module")
-def results():
-    out = {}
-    for w in WORKLOADS:
-        res = harness.run_workload(w, SMALL, harness.QUICK)
-        run.add_ratios(res)
-        out[w.name] = res
-    return out
+def doc(tmp_path_factory):
+    out = tmp_path_factory.mktemp("bench") / "results.json"
+    proc = subprocess.run(
+        [sys.executable, "-m", "benchmarks.run", "--quick", "--scale", "0.02", "--size", "48",
+         "--soak-frames", str(SOAK_FRAMES), "--json", str(out)],
+        cwd=ROOT, capture_output=True, text=True, timeout=240, check=False,
+        env={**os.environ, "PYTHONPATH": str(ROOT)})
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    data = json.loads(out.read_text())
+    data["stdout"] = proc.stdout
+    return data
+
+
+@pytest.fixture(scope="module")
+def results(doc):
+    return {w["name"]: w for w in doc["workloads"]}
 
 
 @pytest.mark.parametrize("name", [w.name for w in WORKLOADS])
@@ -40,16 +59,16 @@ def test_workload_runs_on_each_implementation(results, name):
     assert g["per_frame"]["draw_calls"] >= 1  # the frame really drew through the renderer
 
 
-def test_glemu_draws_what_mesa_draws(results):
-    """The scenes draw the same thing on both (a sanity check that the workloads are real)."""
+def test_glemu_draws_what_the_scene_asks(results):
     res = results["display_list"]
     assert res["impls"]["glemu"]["per_frame"]["draw_calls"] == 2  # 20 * 0.02 -> 2 calls
     assert res["glemu_vs_mesa"] > 0 and res["glemu_vs_plain"] > 0
+    # glMaterial between the small draws joins them; a matrix change between them cannot
+    assert results["per_draw"]["impls"]["glemu"]["per_frame"]["draw_calls"] == 1
+    assert results["per_draw_matrix"]["impls"]["glemu"]["per_frame"]["draw_calls"] == 20
 
 
 def test_state_churn_compiles_only_in_the_first_frame(results):
-    # (the first frame may compile nothing: programs are shared by the glemu contexts of one
-    # GL context, and an earlier workload may have built them)
     g = results["state_churn"]["impls"]["glemu"]
     assert g["first_frame_counters"]["uniform_uploads"] >= 1
     assert g["per_frame"]["compilations"] == 0
@@ -57,30 +76,16 @@ def test_state_churn_compiles_only_in_the_first_frame(results):
 
 def test_soak_reports_memory_and_objects(results):
     s = results["soak"]["impls"]["glemu"]
-    assert s["frames"] == SMALL.soak_frames
+    assert s["frames"] == SOAK_FRAMES
     assert s["gpu_objects_at_check"]["Program"] >= 1
     assert s["gpu_objects_end"] == s["gpu_objects_at_check"]
 
 
-def test_targets_table_and_json(results, tmp_path, capsys):
-    tlist = run.targets(results)
-    names = {t["workload"] for t in tlist}
+def test_targets_table_and_json(doc, results, capsys):
+    names = {t["workload"] for t in doc["targets"]}
     assert {"immediate", "display_list", "vertex_arrays", "state_churn", "fill_phong", "soak",
             "per_draw", "per_draw_matrix", "lights8_phong"} <= names
+    assert "targets (ratios from this run)" in doc["stdout"]
+    assert doc["targets"] == json.loads(json.dumps(run.targets(results), default=str))
     run.print_table(list(results.values()))
-    run.print_targets(tlist)
-    out = capsys.readouterr().out
-    assert "per_draw" in out and "targets" in out
-    path = tmp_path / "r.json"
-    path.write_text(json.dumps({"workloads": list(results.values()), "targets": tlist},
-                               default=str))
-    assert json.loads(path.read_text())["targets"]
-
-
-def test_command_line_quick(tmp_path, capsys):
-    path = tmp_path / "out.json"
-    assert run.main(["--quick", "--scale", "0.01", "--size", "32", "--soak-frames", "30",
-                     "--json", str(path), "per_draw", "soak"]) == 0
-    doc = json.loads(path.read_text())
-    assert [w["name"] for w in doc["workloads"]] == ["per_draw", "soak"]
-    assert "glemu" in doc["workloads"][0]["impls"]
+    assert "per_draw_matrix" in capsys.readouterr().out
