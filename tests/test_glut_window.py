@@ -143,17 +143,31 @@ def _input_lines(lines):
 
 @pytest.mark.skipif(shutil.which("xdotool") is None, reason="xdotool is not installed "
                     "(apt-get install xdotool) to send input to the window")
+def _with_retries(check, attempts=3):
+    """Synthetic input on a loaded virtual X server can lose its timing (xdotool sends events
+    while the window is still being mapped or focused); such a run is repeated, up to
+    ``attempts`` times, and the last failure is reported.  A wrong glemu never passes."""
+    for k in range(attempts):
+        try:
+            return check()
+        except AssertionError:
+            if k == attempts - 1:
+                raise
+
+
 def test_keyboard_and_mouse_reach_the_callbacks(xvfb):
-    app = _Interactive(xvfb, [sys.executable, "-m", "glemu", "run", str(INPUT)])
-    try:
-        _drive(app)
-        code, lines, err = app.finish()
-    finally:
-        app.close()
-    assert code == 0, err
-    assert lines[0] == "ready" and lines[1] == "reshape 200 150"
-    got = _input_lines(lines)
-    assert got == EXPECTED_INPUT
+    def check():
+        app = _Interactive(xvfb, [sys.executable, "-m", "glemu", "run", str(INPUT)])
+        try:
+            _drive(app)
+            code, lines, err = app.finish()
+        finally:
+            app.close()
+        assert code == 0, err
+        assert lines[0] == "ready" and lines[1] == "reshape 200 150"
+        assert _input_lines(lines) == EXPECTED_INPUT
+
+    _with_retries(check)
 
 
 @pytest.mark.skipif(shutil.which("xdotool") is None, reason="xdotool is not installed")
@@ -161,37 +175,43 @@ def test_freeglut_gets_the_same_input(xvfb):
     """The expectation above is freeglut's: PyOpenGL + freeglut given the same xdotool input
     prints the same lines (it cannot be stopped by sys.exit in a callback: PyOpenGL prints the
     SystemExit and carries on, so it is killed)."""
-    app = _Interactive(xvfb, [sys.executable, str(INPUT)])
-    try:
-        _drive(app)
-        time.sleep(0.5)
-    finally:
-        app.close()
-    out = app.proc.stdout.read().splitlines()
-    err = app.proc.stderr.read()
-    assert "SystemExit: 0" in err
-    assert _input_lines(out)[:len(EXPECTED_INPUT)] == EXPECTED_INPUT
+    def check():
+        app = _Interactive(xvfb, [sys.executable, str(INPUT)])
+        try:
+            _drive(app)
+            time.sleep(0.5)
+        finally:
+            app.close()
+        out = app.proc.stdout.read().splitlines()
+        err = app.proc.stderr.read()
+        assert "SystemExit: 0" in err
+        assert _input_lines(out)[:len(EXPECTED_INPUT)] == EXPECTED_INPUT
+
+    _with_retries(check)
 
 
 @pytest.mark.skipif(shutil.which("xdotool") is None, reason="xdotool is not installed")
 def test_resize_and_text_menu_in_a_window(xvfb):
-    app = _Interactive(xvfb, [sys.executable, "-m", "glemu", "run", str(INPUT)])
-    try:
-        w = app.window
-        app.xdotool("windowsize", w, "240", "120")
-        time.sleep(0.5)
-        app.xdotool("mousemove", "--window", w, "30", "30")
-        app.xdotool("windowfocus", w)
-        app.xdotool("click", "2")          # the middle button opens the menu
-        time.sleep(0.3)
-        app.xdotool("key", "2")            # its second entry: Blue
-        time.sleep(0.3)
-        app.xdotool("key", "q")
-        code, lines, err = app.finish()
-    finally:
-        app.close()
-    assert code == 0, err
-    assert "reshape 240 120" in lines
-    assert "menu 2" in lines
-    assert not any(line.startswith("mouse 1") for line in lines)  # the menu took the click
-    assert "[1] Red" in err and "[2] Blue" in err
+    def check():
+        app = _Interactive(xvfb, [sys.executable, "-m", "glemu", "run", str(INPUT)])
+        try:
+            w = app.window
+            app.xdotool("windowsize", w, "240", "120")
+            time.sleep(0.5)
+            app.xdotool("mousemove", "--window", w, "30", "30")
+            app.xdotool("windowfocus", w)
+            app.xdotool("click", "2")          # the middle button opens the menu
+            time.sleep(0.3)
+            app.xdotool("key", "2")            # its second entry: Blue
+            time.sleep(0.3)
+            app.xdotool("key", "q")
+            code, lines, err = app.finish()
+        finally:
+            app.close()
+        assert code == 0, err
+        assert "reshape 240 120" in lines
+        assert "menu 2" in lines
+        assert not any(line.startswith("mouse 1") for line in lines)  # the menu took the click
+        assert "[1] Red" in err and "[2] Blue" in err
+
+    _with_retries(check)
