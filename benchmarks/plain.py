@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import glm
+from glemu._glm import glm
 import moderngl
 import numpy as np
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import math
 
-import glm
+from glemu._glm import glm
 import numpy as np
 import pytest
 

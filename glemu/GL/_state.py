@@ -5,7 +5,7 @@ for vectors and matrices) and hands a state command to the current context.
 """
 from __future__ import annotations
 
-import glm
+from glemu._glm import glm
 import numpy as np
 
 from glemu.commands import enable as EN

@@ -2,7 +2,7 @@
 (GL 2.1 specification, sections 2.14.1 - 2.14.3 and 2.14.7)."""
 from __future__ import annotations
 
-import glm
+from glemu._glm import glm
 import numpy as np
 
 from glemu import _enums as E

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from typing import Callable
 
-import glm
+from glemu._glm import glm
 
 from glemu import _enums as E
 from glemu import extensions as X

@@ -5,7 +5,7 @@ shader key carries each coordinate's mode, the planes are uniforms of the Transf
 """
 from __future__ import annotations
 
-import glm
+from glemu._glm import glm
 import numpy as np
 
 from glemu.commands.errors import invalid_enum

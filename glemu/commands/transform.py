@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import math
 
-import glm
+from glemu._glm import glm
 
 from glemu import _enums as E
 from glemu.commands.errors import (

@@ -8,7 +8,7 @@ from __future__ import annotations
 import math
 import struct
 
-import glm
+from glemu._glm import glm
 
 from glemu.state import GLState
 from glemu.state.lighting import Light, Material

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-import glm
+from glemu._glm import glm
 
 from glemu.state.serial import next_serial
 
