@@ -23,16 +23,17 @@ WRAPPER = HERE / "pyopengl_glut_wrapper.py"
 
 
 class Xvfb:
-    """An Xvfb server on a free display (``-displayfd``), 1280x1024x24 like Xvfb's default."""
+    """An Xvfb server on a free display (``-displayfd``: Xvfb picks one and writes its number
+    once it accepts clients); 1280x1024x24, Xvfb's default screen, unless ``screen`` says."""
 
-    def __init__(self) -> None:
+    def __init__(self, screen: str = "1280x1024x24") -> None:
         exe = shutil.which("Xvfb")
         if exe is None:
             raise RuntimeError("Xvfb is not installed (apt-get install xvfb)")
         read_fd, write_fd = os.pipe()
         self.proc = subprocess.Popen(
-            [exe, "-displayfd", str(write_fd), "-screen", "0", "1280x1024x24", "-nolisten",
-             "tcp"], pass_fds=(write_fd,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            [exe, "-displayfd", str(write_fd), "-screen", "0", screen, "-nolisten", "tcp"],
+            pass_fds=(write_fd,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         os.close(write_fd)
         with os.fdopen(read_fd) as pipe:
             number = pipe.readline().strip()

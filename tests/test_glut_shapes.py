@@ -97,14 +97,14 @@ def glut(diff):
         yield real
         return
     glx = ctypes.CDLL(ctypes.util.find_library("GLX") or "libGLX.so.0")
-    server = subprocess.Popen([xvfb, "-displayfd", "1", "-screen", "0", "64x64x24",
-                               "-nolisten", "tcp"], stdout=subprocess.PIPE,
-                              stderr=subprocess.DEVNULL)
+    from glut_harness import Xvfb
+
     try:
-        line = server.stdout.readline().decode().strip()
-        if not line.isdigit():
-            pytest.skip("Xvfb did not start")
-        argv_list = [b"pytest", b"-display", f":{line}".encode()]
+        server = Xvfb("64x64x24")
+    except RuntimeError as exc:
+        pytest.skip(str(exc))
+    try:
+        argv_list = [b"pytest", b"-display", server.display.encode()]
         argc = ctypes.c_int(len(argv_list))
         argv = (ctypes.c_char_p * (len(argv_list) + 1))(*argv_list, None)
         diff.mesa.make_current()
@@ -126,8 +126,7 @@ def glut(diff):
         lib.glutExit()
         diff.mesa.make_current()
     finally:
-        server.terminate()
-        server.wait(timeout=10)
+        server.close()
 
 
 def setup_scene(gl, depth_test: bool = True) -> None:

@@ -382,15 +382,14 @@ def glut(mesa):
     if lib is None:
         pytest.skip("freeglut (libglut) is not installed")
     glx = ctypes.CDLL(ctypes.util.find_library("GLX") or "libGLX.so.0")
-    # -displayfd: Xvfb picks a free display and writes its number once it accepts clients
-    server = subprocess.Popen([xvfb, "-displayfd", "1", "-screen", "0", "64x64x24",
-                               "-nolisten", "tcp"], stdout=subprocess.PIPE,
-                              stderr=subprocess.DEVNULL)
+    from glut_harness import Xvfb
+
     try:
-        line = server.stdout.readline().decode().strip()
-        if not line.isdigit():
-            pytest.skip("Xvfb did not start")
-        argv_list = [b"pytest", b"-display", f":{line}".encode()]
+        server = Xvfb("64x64x24")
+    except RuntimeError as exc:
+        pytest.skip(str(exc))
+    try:
+        argv_list = [b"pytest", b"-display", server.display.encode()]
         argc = ctypes.c_int(len(argv_list))
         argv = (ctypes.c_char_p * (len(argv_list) + 1))(*argv_list, None)
         # glvnd will not make freeglut's GLX context current while our EGL one is
@@ -413,8 +412,7 @@ def glut(mesa):
         lib.glutExit()
         mesa.make_current()
     finally:
-        server.terminate()
-        server.wait(timeout=10)
+        server.close()
 
 
 GLUT_SHAPES = [
