@@ -136,6 +136,12 @@ def test_select_clipping_depths_and_buffer(diff):
 
     e = mesa_query(diff, fn)
     a = glemu_query(diff, fn)
+    # The first hit's far depth is the far plane, z = 1: section 5.2 scales it to 2^32 - 1;
+    # Mesa's single-precision conversion wraps it around to 0.  glemu follows the spec.
+    assert e[0][0][2] == 0.0 and e[1][2] == 0  # Mesa's wrapped value, as measured
+    assert a[0][0][2] == 1.0 and a[1][2] == 2 ** 32 - 1
+    e[0][0] = (e[0][0][0], e[0][0][1], 1.0)
+    e[1][2] = 2 ** 32 - 1
     _assert_hits(a[0], e[0])
     assert len(e[0]) == 3
     assert a[2] == e[2] == 2

@@ -90,6 +90,10 @@ def _runs(mask: np.ndarray):
         yield a, b, bool(mask[a])
 
 
+def _depth_word(z: float) -> int:
+    return min(max(int(round(float(z) * 4294967295.0)), 0), 4294967295)
+
+
 class SelectFeedbackState:
     """The render mode and the selection / feedback state of one context (section 5.2, 5.3)."""
 
@@ -124,12 +128,12 @@ class SelectFeedbackState:
     def write_hit_record(self) -> None:
         """A hit record: name count, min and max window z times 2^32 - 1, the names.
 
-        The scaling is Mesa's: ``(GLuint)((GLfloat)0xffffffff * z)`` in single precision,
-        where 2^32 - 1 rounds to 2^32 and z = 1.0 wraps to 0 (the conversion's low 32 bits, as
-        x86-64 computes it)."""
-        scale = np.float32(4294967295.0)
-        zmin = int(np.int64(scale * np.float32(self.hit_min)))
-        zmax = int(np.int64(scale * np.float32(self.hit_max)))
+        Section 5.2: each depth is multiplied by 2^32 - 1 and rounded to the nearest unsigned
+        integer.  (Mesa computes ``(GLuint)((GLfloat)0xffffffff * z)`` in single precision, so
+        its values are up to 256 units off and z = 1.0 wraps around to 0; glemu follows the
+        specification.)"""
+        zmin = _depth_word(self.hit_min)
+        zmax = _depth_word(self.hit_max)
         self._select_word(len(self.names))
         self._select_word(zmin)
         self._select_word(zmax)
