@@ -90,7 +90,6 @@ class Context:
         self.client = None  # glemu.geometry.client_arrays.ClientArrays, set by the API layer
         self.attrib_stack: list = []
         self.client_attrib_stack: list = []
-        self.frames = 0
         #: Called (with the context's GL current) when the context is released: owners of GPU
         #: objects kept outside the state (e.g. the tessellated-shape cache) free them here.
         self.release_hooks: list[Callable[[], None]] = []

@@ -12,8 +12,7 @@ import numpy as np
 from glemu import _enums as E
 from glemu.commands import draw as D
 from glemu.commands.errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
-from glemu.context import RECORDER
-from glemu.geometry.client_arrays import ClientArrays, as_raw, buffer_offset, gl_type_of
+from glemu.geometry.client_arrays import ClientArrays, as_raw, buffer_offset
 from glemu.geometry.primitives import PRIMITIVE_MODES
 from glemu.GL import _immediate as IM
 from glemu.GL._immediate import _ctx
@@ -408,4 +407,3 @@ def glIsBuffer(buffer):
     return int(int(buffer) in _client(_ctx()).buffers)
 
 
-_ = (RECORDER, gl_type_of)

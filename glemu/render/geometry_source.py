@@ -109,7 +109,6 @@ class StaticSource(_Buffers):
         self.ibo = mgl.buffer(indices.astype(np.int32).tobytes() or b"\0\0\0\0")
         self.mbo = mgl.buffer(materials.tobytes()) if materials is not None else None
         self.has_materials = materials is not None
-        self.expanded: dict = {}
         #: first index -> first vertex, for segments that are a run of vertices (drawn
         #: unindexed); filled by whoever builds the segments
         self.direct: dict[int, int] = {}
