@@ -7,6 +7,9 @@ counting and input as ``glemu run --headless``.
 """
 from __future__ import annotations
 
+import contextlib
+import ctypes
+import ctypes.util
 import os
 import shutil
 import subprocess
@@ -110,3 +113,36 @@ def write_script(folder: Path, name: str, body: str) -> Path:
     path = Path(folder) / name
     path.write_text(body)
     return path
+
+
+@contextlib.contextmanager
+def freeglut_in_process(lib, mesa, title: bytes):
+    """Initialise the real freeglut (``lib``, a ctypes CDLL) in this process on a private Xvfb,
+    with a 16x16 GLUT_RGBA | GLUT_DEPTH window, then hand the thread back to ``mesa`` (a
+    MesaReference): freeglut draws into whatever context is current, but glvnd will not make
+    freeglut's GLX context current while an EGL one is, so the EGL context is released around
+    glutInit / glutCreateWindow.  On exit the window goes and glutExit lets a later glutInit in
+    this process succeed.  Raises RuntimeError when Xvfb cannot start."""
+    glx = ctypes.CDLL(ctypes.util.find_library("GLX") or "libGLX.so.0")
+    server = Xvfb("64x64x24")
+    try:
+        argv_list = [b"pytest", b"-display", server.display.encode()]
+        argc = ctypes.c_int(len(argv_list))
+        argv = (ctypes.c_char_p * (len(argv_list) + 1))(*argv_list, None)
+        mesa.make_current()
+        mesa.release()
+        lib.glutInit(ctypes.byref(argc), argv)
+        lib.glutInitDisplayMode(0x0010)  # GLUT_RGBA | GLUT_DEPTH
+        lib.glutInitWindowSize(16, 16)
+        window = lib.glutCreateWindow(title)
+        glx.glXGetCurrentDisplay.restype = ctypes.c_void_p
+        glx.glXMakeCurrent.argtypes = [ctypes.c_void_p, ctypes.c_ulong, ctypes.c_void_p]
+        glx.glXMakeCurrent(glx.glXGetCurrentDisplay(), 0, None)
+        mesa.make_current()
+        yield
+        mesa.release()
+        lib.glutDestroyWindow(window)
+        lib.glutExit()
+        mesa.make_current()
+    finally:
+        server.close()

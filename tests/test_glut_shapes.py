@@ -23,7 +23,6 @@ from __future__ import annotations
 import ctypes
 import ctypes.util
 import shutil
-import subprocess
 
 import numpy as np
 import pytest
@@ -96,37 +95,19 @@ def glut(diff):
         real.glutWireTeapot(TEAPOT_FIRST_SIZE)
         yield real
         return
-    glx = ctypes.CDLL(ctypes.util.find_library("GLX") or "libGLX.so.0")
-    from glut_harness import Xvfb
+    from glut_harness import freeglut_in_process
 
     try:
-        server = Xvfb("64x64x24")
+        session = freeglut_in_process(lib, diff.mesa, b"glemu glut shapes")
+        session.__enter__()
     except RuntimeError as exc:
         pytest.skip(str(exc))
     try:
-        argv_list = [b"pytest", b"-display", server.display.encode()]
-        argc = ctypes.c_int(len(argv_list))
-        argv = (ctypes.c_char_p * (len(argv_list) + 1))(*argv_list, None)
-        diff.mesa.make_current()
-        diff.mesa.release()
-        lib.glutInit(ctypes.byref(argc), argv)
-        lib.glutInitDisplayMode(0x0010)  # GLUT_RGBA | GLUT_DEPTH
-        lib.glutInitWindowSize(16, 16)
-        window = lib.glutCreateWindow(b"glemu glut shapes")
-        glx.glXGetCurrentDisplay.restype = ctypes.c_void_p
-        glx.glXMakeCurrent.argtypes = [ctypes.c_void_p, ctypes.c_ulong, ctypes.c_void_p]
-        glx.glXMakeCurrent(glx.glXGetCurrentDisplay(), 0, None)
-        diff.mesa.make_current()
         real.glutSolidTeapot(TEAPOT_FIRST_SIZE)  # freeglut's normals: from this first size
         real.glutWireTeapot(TEAPOT_FIRST_SIZE)
         yield real
-        # glutExit lets a later glutInit in this process (another test module) succeed
-        diff.mesa.release()
-        lib.glutDestroyWindow(window)
-        lib.glutExit()
-        diff.mesa.make_current()
     finally:
-        server.close()
+        session.__exit__(None, None, None)
 
 
 def setup_scene(gl, depth_test: bool = True) -> None:

@@ -26,7 +26,6 @@ import ctypes
 import ctypes.util
 import itertools
 import shutil
-import subprocess
 
 import numpy as np
 import pytest
@@ -381,38 +380,21 @@ def glut(mesa):
     lib = _load_glut()
     if lib is None:
         pytest.skip("freeglut (libglut) is not installed")
-    glx = ctypes.CDLL(ctypes.util.find_library("GLX") or "libGLX.so.0")
-    from glut_harness import Xvfb
+    from glut_harness import freeglut_in_process
 
     try:
-        server = Xvfb("64x64x24")
+        session = freeglut_in_process(lib, mesa, b"glemu shapes")
+        session.__enter__()
     except RuntimeError as exc:
         pytest.skip(str(exc))
     try:
-        argv_list = [b"pytest", b"-display", server.display.encode()]
-        argc = ctypes.c_int(len(argv_list))
-        argv = (ctypes.c_char_p * (len(argv_list) + 1))(*argv_list, None)
-        # glvnd will not make freeglut's GLX context current while our EGL one is
-        mesa.release()
-        lib.glutInit(ctypes.byref(argc), argv)
-        lib.glutInitDisplayMode(0x0010)  # GLUT_RGBA | GLUT_DEPTH
-        lib.glutInitWindowSize(16, 16)
-        window = lib.glutCreateWindow(b"glemu shapes")
-        glx.glXGetCurrentDisplay.restype = ctypes.c_void_p
-        glx.glXMakeCurrent.argtypes = [ctypes.c_void_p, ctypes.c_ulong, ctypes.c_void_p]
-        glx.glXMakeCurrent(glx.glXGetCurrentDisplay(), 0, None)
-        mesa.make_current()
         g = Glut(lib)
         # freeglut computes teapot normals on its first teapot call only: fix that size
         mesa.feedback(lambda: (g.call("SolidTeapot", TEAPOT_FIRST_SIZE),
                                g.call("WireTeapot", TEAPOT_FIRST_SIZE)))
         yield g
-        mesa.release()
-        lib.glutDestroyWindow(window)
-        lib.glutExit()
-        mesa.make_current()
     finally:
-        server.close()
+        session.__exit__(None, None, None)
 
 
 GLUT_SHAPES = [
