@@ -32,6 +32,11 @@ from glemu.state.pixels import PixelStoreState
 
 GL_NO_ERROR = 0
 GL_INVALID_OPERATION = 0x0502
+GL_MODELVIEW = 0x1700
+GL_FILL = 0x1B02
+#: A modelview command between the blocks of a pending batch of at most this many vertices
+#: joins the batch (:meth:`Context.run_in_batch`); larger batches are drawn first.
+PALETTE_BATCH_MAX_VERTICES = 4096
 
 #: The one immediate-mode recorder: glVertex & co. append to it, the current context drains it.
 RECORDER = ImmediateRecorder()
@@ -229,6 +234,43 @@ class Context:
         except GLErrorCode as e:
             return self.set_error(e.code, name, args, e.detail)
 
+    # -- modelview changes inside a batch -----------------------------------------------------------
+    def matrix_joins_batch(self) -> bool:
+        """Whether a modelview command now joins the pending immediate-mode batch instead of
+        drawing it first: small objects each under its own glPushMatrix / glTranslate /
+        glPopMatrix become one draw, each vertex transformed by the modelview that was current
+        when it was specified (section 2.11), from a palette of matrices (shaders/ff.vert).
+
+        Not while compiling a list, in selection / feedback mode, for the projection and
+        texture stacks, with line stipple or a polygon mode other than GL_FILL (their passes
+        work on window coordinates computed from one modelview), for batches above
+        PALETTE_BATCH_MAX_VERTICES vertices, or with the palette full."""
+        rec = RECORDER
+        if not rec.open or rec.active or self.compiling is not None:
+            return False
+        st = self.state
+        if (st.transform.matrix_mode != GL_MODELVIEW or self.renderer.capture is not None
+                or st.line.stipple or st.polygon.mode_front != GL_FILL
+                or st.polygon.mode_back != GL_FILL):
+            return False
+        return (len(rec.verts) <= 4 * PALETTE_BATCH_MAX_VERTICES
+                and len(rec.mv_events) + 2 <= self.renderer.palette_size)
+
+    def run_in_batch(self, name: str, fn: Callable, *args: Any) -> Any:
+        """Run modelview command ``fn`` without drawing the pending batch (see
+        :meth:`matrix_joins_batch`); the batch records the new matrix for the vertices that
+        follow."""
+        rec = RECORDER
+        stack = self.state.transform.modelview
+        if not rec.mv_events:
+            rec.mv_events.append([0, stack.top])
+        try:
+            fn(self, *args)
+        except GLErrorCode as e:
+            return self.set_error(e.code, name, args, e.detail)
+        rec.modelview_changed(stack.top)
+        return None
+
     # -- immediate mode ----------------------------------------------------------------------------
     def begin_values(self):
         cur = self.state.current
@@ -278,9 +320,9 @@ class Context:
         lt = self.state.lighting
         # take() empties the recorder: read what its attribute calls leave current first.
         last = rec.last_normal(), rec.last_color(), rec.last_tex(), rec.last_edge()
-        vertices, materials, segments, mat_events = rec.take(
+        vertices, materials, segments, mat_events, palette = rec.take(
             lt.materials[0], lt.materials[1], quad_split=self.renderer.mesa_quad_split)
-        self.renderer.draw_dynamic(vertices, materials, segments)
+        self.renderer.draw_dynamic(vertices, materials, segments, palette=palette)
         self._apply_material_events(mat_events)
         self._sync_current_from_recorder(last)
         rec.reset()
@@ -307,8 +349,9 @@ class Context:
         n_, c_, t_ = rec.last_normal(), rec.last_color(), rec.last_tex()
         has_geometry = bool(rec.runs)
         if has_geometry:
-            vertices, materials, segments, events = rec.take(_NAN_MATERIAL,
-                                                                         _NAN_MATERIAL)
+            # (no palette: modelview commands never join a batch while compiling)
+            vertices, materials, segments, events, _palette = rec.take(_NAN_MATERIAL,
+                                                                       _NAN_MATERIAL)
             builder.items.append(("geometry", self._make_geometry(vertices, materials, segments)))
             if events:
                 builder.items.append(("materials", events))

@@ -46,3 +46,18 @@ layout(std140) uniform Fragment {
     uvec4 u_stipple[8];     // glPolygonStipple: row y mod 32 is u_stipple[y / 4][y % 4], bit x
     vec4 u_line_stipple;    // glLineStipple: x pattern, y factor; z: 1 for wide lines
 };
+
+#ifdef MATRIX_PALETTE
+// Modelview changes between the glBegin/glEnd blocks of one batch: each vertex names the entry
+// it was specified under (in_matrix in ff.vert).  Entry layout: glemu/render/uniforms.py
+// palette_entry.
+struct PaletteEntry {
+    mat4 modelview;
+    vec4 normal_matrix[3];  // columns of the inverse transpose of the upper 3x3; [0].w: the
+                            // GL_RESCALE_NORMAL factor
+};
+
+layout(std140) uniform Palette {
+    PaletteEntry u_palette[PALETTE_SIZE];
+};
+#endif

@@ -32,12 +32,43 @@ in float in_edge;
 out float g_edge;
 #endif
 
+// The modelview this vertex was specified under (section 2.11): the Transform block's, or
+// with a matrix palette the entry the vertex names.
+#ifdef MATRIX_PALETTE
+in float in_matrix;
+
+mat4 glemu_modelview() {
+    return u_palette[int(in_matrix)].modelview;
+}
+
+mat3 glemu_normal_matrix() {
+    vec4 c[3] = u_palette[int(in_matrix)].normal_matrix;
+    return mat3(c[0].xyz, c[1].xyz, c[2].xyz);
+}
+
+float glemu_rescale_factor() {
+    return u_palette[int(in_matrix)].normal_matrix[0].w;
+}
+#else
+mat4 glemu_modelview() {
+    return u_modelview;
+}
+
+mat3 glemu_normal_matrix() {
+    return mat3(u_normal_matrix);
+}
+
+float glemu_rescale_factor() {
+    return u_transform_misc.x;
+}
+#endif
+
 vec3 glemu_eye_normal() {
-    vec3 n = mat3(u_normal_matrix) * in_normal;
+    vec3 n = glemu_normal_matrix() * in_normal;
 #ifdef NORMALIZE
     n = normalize(n);
 #elif defined(RESCALE_NORMAL)
-    n *= u_transform_misc.x;
+    n *= glemu_rescale_factor();
 #endif
     return n;
 }
@@ -93,7 +124,7 @@ vec4 glemu_texgen_coords(vec4 eye) {
 #endif
 
 void main() {
-    vec4 eye = u_modelview * in_position;
+    vec4 eye = glemu_modelview() * in_position;
     gl_Position = u_projection * eye;
     gl_PointSize = u_transform_misc.y;
 #ifdef POINT_SMOOTH

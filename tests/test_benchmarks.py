@@ -63,9 +63,10 @@ def test_glemu_draws_what_the_scene_asks(results):
     res = results["display_list"]
     assert res["impls"]["glemu"]["per_frame"]["draw_calls"] == 2  # 20 * 0.02 -> 2 calls
     assert res["glemu_vs_mesa"] > 0 and res["glemu_vs_plain"] > 0
-    # glMaterial between the small draws joins them; a matrix change between them cannot
+    # glMaterial between the small draws joins them, and so does a matrix change (the batch
+    # carries a matrix palette; 20 draws at scale 0.02 fit one palette)
     assert results["per_draw"]["impls"]["glemu"]["per_frame"]["draw_calls"] == 1
-    assert results["per_draw_matrix"]["impls"]["glemu"]["per_frame"]["draw_calls"] == 20
+    assert results["per_draw_matrix"]["impls"]["glemu"]["per_frame"]["draw_calls"] == 1
 
 
 def test_state_churn_compiles_only_in_the_first_frame(results):

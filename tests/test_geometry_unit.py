@@ -176,7 +176,8 @@ def test_recorder_merges_blocks_and_expands_colours():
     assert rec.runs == [[P.GL_TRIANGLES, 0, 6], [P.GL_LINE_STRIP, 6, 3]]
     assert rec.last_color() == red
     m = Material((0.2,) * 4, (0.8,) * 4, (0,) * 4, (0,) * 4, 0.0)
-    vertices, materials, segments, events = rec.take(m, m)
+    vertices, materials, segments, events, palette = rec.take(m, m)
+    assert palette is None
     assert vertices.shape == (9, 15) and materials is None and events == []
     assert vertices[:, POS][3].tolist() == [2, 0, 0, 1]  # the incomplete vertex is gone
     assert vertices[:, COL][:, 1].tolist() == [0, 0, 0, 1, 1, 0, 0, 0, 0]
@@ -195,7 +196,7 @@ def test_recorder_quad_split_hook():
         seen.append(pos.shape)
         return np.array([True, False])
 
-    _v, _m, segments, _e = rec.take(None, None, quad_split=split)
+    _v, _m, segments, _e, _p = rec.take(None, None, quad_split=split)
     assert seen == [(8, 4)]
     assert segments[0][1].tolist() == [0, 1, 2, 0, 2, 3, 4, 5, 7, 5, 6, 7]
 
@@ -358,3 +359,37 @@ def test_display_list_inheritance_fill():
     assert np.isnan(v[0, 7])  # the template is not changed
     assert DL.fill_rows(filled, (0, 0, 1), (1, 1, 1, 1), (0, 0, 0, 1)) is filled
     assert math.isnan(DL.NAN4[0])
+
+
+def test_recorder_matrix_palette():
+    """Modelview events: changes with no vertex between them collapse into one entry; each
+    vertex gets the entry it was specified under; the quad-split hook is asked per part of a
+    GL_QUADS run under one matrix, with that matrix."""
+    rec = ImmediateRecorder()
+    a, b, c = "A", "B", "C"  # stand-ins for glm matrices: the recorder only passes them on
+    _record(rec, P.GL_QUADS, [(0, 0), (1, 0), (1, 1), (0, 1)])
+    rec.mv_events.append([0, a])  # what Context.run_in_batch does before the first change
+    rec.modelview_changed("pushed")
+    rec.modelview_changed(b)  # no vertex since: replaces the entry
+    _record(rec, P.GL_QUADS, [(0, 0), (1, 0), (1, 1), (0, 1)] * 2)
+    rec.modelview_changed(c)
+    _record(rec, P.GL_TRIANGLES, [(0, 0), (1, 0), (0, 1)])
+    rec.modelview_changed(a)  # after the last vertex: an entry no vertex uses
+    assert rec.mv_events == [[0, a], [16, b], [48, c], [60, a]]
+    seen = []
+
+    def split(pos, modelview=None):
+        seen.append((len(pos), modelview))
+        return np.ones(len(pos) // 4, dtype=bool) if modelview == b else None
+
+    _v, _m, segments, _e, palette = rec.take(None, None, quad_split=split)
+    index, matrices = palette
+    assert index.tolist() == [0] * 4 + [1] * 8 + [2] * 3
+    assert matrices == [a, b, c, a]
+    assert seen == [(4, a), (8, b)]  # one GL_QUADS run of 12 vertices, in two parts
+    quads = segments[0]
+    assert quads[0] == P.GL_TRIANGLES
+    # the first quad keeps the v1-v3 split, the two under "b" take v0-v2
+    assert quads[1][:6].tolist() == [0, 1, 3, 1, 2, 3]
+    assert quads[1][6:12].tolist() == [4, 5, 6, 4, 6, 7]
+    assert rec.mv_events == []

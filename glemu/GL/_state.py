@@ -21,6 +21,15 @@ def _call(name, fn, *args):
     return _ctx().call(name, fn, *args)
 
 
+def _matrix_call(name, fn, *args):
+    """A matrix command: between the blocks of a small pending batch, a modelview change joins
+    the batch (glemu.context.Context.matrix_joins_batch) instead of drawing it."""
+    ctx = _ctx()
+    if RECORDER.open and ctx.matrix_joins_batch():
+        return ctx.run_in_batch(name, fn, *args)
+    return ctx.call(name, fn, *args)
+
+
 def _mat4(m) -> glm.mat4:
     """A matrix argument: 16 numbers in GL (column-major) order, or a 4x4 array whose memory
     order is GL's - as PyOpenGL passes it."""
@@ -45,31 +54,31 @@ def glMatrixMode(mode):
 
 
 def glPushMatrix():
-    return _call("glPushMatrix", T.push_matrix)
+    return _matrix_call("glPushMatrix", T.push_matrix)
 
 
 def glPopMatrix():
-    return _call("glPopMatrix", T.pop_matrix)
+    return _matrix_call("glPopMatrix", T.pop_matrix)
 
 
 def glLoadIdentity():
-    return _call("glLoadIdentity", T.load_identity)
+    return _matrix_call("glLoadIdentity", T.load_identity)
 
 
 def glLoadMatrixf(m):
-    return _call("glLoadMatrixf", T.load_matrix, _mat4(m))
+    return _matrix_call("glLoadMatrixf", T.load_matrix, _mat4(m))
 
 
 def glMultMatrixf(m):
-    return _call("glMultMatrixf", T.mult_matrix, _mat4(m))
+    return _matrix_call("glMultMatrixf", T.mult_matrix, _mat4(m))
 
 
 def glLoadTransposeMatrixf(m):
-    return _call("glLoadTransposeMatrixf", T.load_matrix, glm.transpose(_mat4(m)))
+    return _matrix_call("glLoadTransposeMatrixf", T.load_matrix, glm.transpose(_mat4(m)))
 
 
 def glMultTransposeMatrixf(m):
-    return _call("glMultTransposeMatrixf", T.mult_matrix, glm.transpose(_mat4(m)))
+    return _matrix_call("glMultTransposeMatrixf", T.mult_matrix, glm.transpose(_mat4(m)))
 
 
 glLoadMatrixd, glMultMatrixd = glLoadMatrixf, glMultMatrixf
@@ -77,27 +86,27 @@ glLoadTransposeMatrixd, glMultTransposeMatrixd = glLoadTransposeMatrixf, glMultT
 
 
 def glTranslatef(x, y, z):
-    return _call("glTranslatef", T.translate, float(x), float(y), float(z))
+    return _matrix_call("glTranslatef", T.translate, float(x), float(y), float(z))
 
 
 def glScalef(x, y, z):
-    return _call("glScalef", T.scale, float(x), float(y), float(z))
+    return _matrix_call("glScalef", T.scale, float(x), float(y), float(z))
 
 
 def glRotatef(angle, x, y, z):
-    return _call("glRotatef", T.rotate, float(angle), float(x), float(y), float(z))
+    return _matrix_call("glRotatef", T.rotate, float(angle), float(x), float(y), float(z))
 
 
 glTranslated, glScaled, glRotated = glTranslatef, glScalef, glRotatef
 
 
 def glFrustum(left, right, bottom, top, near, far):
-    return _call("glFrustum", T.frustum, float(left), float(right), float(bottom), float(top),
+    return _matrix_call("glFrustum", T.frustum, float(left), float(right), float(bottom), float(top),
                  float(near), float(far))
 
 
 def glOrtho(left, right, bottom, top, near, far):
-    return _call("glOrtho", T.ortho, float(left), float(right), float(bottom), float(top),
+    return _matrix_call("glOrtho", T.ortho, float(left), float(right), float(bottom), float(top),
                  float(near), float(far))
 
 

@@ -67,6 +67,22 @@ def _expand(n: int, base: Sequence[float], idx, vals, width: int) -> np.ndarray:
     return np.repeat(table, counts, axis=0)[:n]
 
 
+def _split_by_matrix(quad_split, pos: np.ndarray, palette, first: int, count: int):
+    """quad_split over the parts of a GL_QUADS run that share one palette entry, joined."""
+    index, matrices = palette
+    idx = index[first:first + count]
+    bounds = [0, *(np.flatnonzero(np.diff(idx)) + 1).tolist(), count]
+    parts, any_split = [], False
+    for a, b in zip(bounds, bounds[1:]):
+        part = quad_split(pos[a:b], matrices[int(idx[a])])
+        if part is None:
+            part = np.zeros((b - a) // 4, dtype=bool)
+        else:
+            any_split = True
+        parts.append(part)
+    return np.concatenate(parts) if any_split else None
+
+
 class ImmediateRecorder:
     """Everything between the first glBegin of a batch and the flush that draws it."""
 
@@ -82,6 +98,9 @@ class ImmediateRecorder:
         self.edge_idx: list[int] = []
         self.edge_val: list[float] = []
         self.material_events: list[tuple[int, tuple[int, ...], str, tuple[float, ...]]] = []
+        #: modelview changes between the blocks of the batch: [float count, glm.mat4], the
+        #: first at 0 (the matrix the batch began under); empty while the modelview is constant
+        self.mv_events: list[list] = []
         self.runs: list[list[int]] = []  # [mode, first vertex, count]
         self._start = 0
         self.base_normal: tuple = (0.0, 0.0, 1.0)
@@ -91,7 +110,7 @@ class ImmediateRecorder:
         #: every list reset() empties (the same objects for the recorder's life: glemu.GL
         #: binds their methods once)
         self._lists = (self.verts, self.normal_ev, self.color_ev, self.tex_ev, self.edge_idx,
-                       self.edge_val, self.material_events, self.runs)
+                       self.edge_val, self.material_events, self.mv_events, self.runs)
 
     # -- block structure -------------------------------------------------------------------
     def begin(self, mode: int, normal, color, tex, edge: bool) -> None:
@@ -120,6 +139,17 @@ class ImmediateRecorder:
         if count:
             self.runs.append([mode, start, count])
 
+    def modelview_changed(self, matrix) -> None:
+        """A modelview command joined the batch (Context.run_in_batch): the vertices from now
+        on are transformed by ``matrix``.  A change with no vertex since the last one replaces
+        it (glPopMatrix, glPushMatrix, glTranslate between two blocks leave one entry)."""
+        at = len(self.verts)
+        ev = self.mv_events
+        if ev[-1][0] == at:
+            ev[-1][1] = matrix
+        else:
+            ev.append([at, matrix])
+
     def has_geometry(self) -> bool:
         return bool(self.runs)
 
@@ -139,11 +169,15 @@ class ImmediateRecorder:
     # -- flush ------------------------------------------------------------------------------
     def take(self, front_material, back_material, quad_split=None):
         """Build the batch's arrays and reset.  Returns (vertices, materials or None, segments,
-        material events): segments is a list of (base mode, indices, polygon edge flags or
-        None); the material events are for the caller to apply to the material state.
+        material events, palette or None): segments is a list of (base mode, indices, polygon
+        edge flags or None); the material events are for the caller to apply to the material
+        state; the palette, when the modelview changed between blocks, is (per-vertex entry
+        index as float32 (n,), the modelview matrices of the entries).
 
-        ``quad_split(positions)``, if given, is asked for each GL_QUADS run which of its quads
-        to split along the v0-v2 diagonal (see primitives.quad_indices); None: none."""
+        ``quad_split(positions[, modelview])``, if given, is asked for each GL_QUADS run which
+        of its quads to split along the v0-v2 diagonal (see primitives.quad_indices); None:
+        none.  With a palette it is asked per part of the run under one modelview (Mesa drew
+        each such part as a draw of its own), with that matrix."""
         n = len(self.verts) // 4
         vertices = np.empty((n, STRIDE), dtype=np.float32)
         if n:
@@ -161,16 +195,31 @@ class ImmediateRecorder:
         if (self.edge_idx or not self.base_edge) and n:
             edge_flags = _expand(n, (1.0 if self.base_edge else 0.0,), self.edge_idx,
                                  self.edge_val, 1).reshape(n) > 0.5
+        palette = None
+        if self.mv_events and n:
+            palette = self._palette(n)
         builder = P.SegmentBuilder()
         for mode, first, count in self.runs:
             along = None
             if mode == P.GL_QUADS and quad_split is not None:
-                along = quad_split(vertices[first:first + count, POS])
+                pos = vertices[first:first + count, POS]
+                if palette is None:
+                    along = quad_split(pos)
+                else:
+                    along = _split_by_matrix(quad_split, pos, palette, first, count)
             builder.add(mode, count, first, edge_flags, along_02=along)
         segments = builder.segments
         events = list(self.material_events)
         self.reset()
-        return vertices, materials, segments, events
+        return vertices, materials, segments, events, palette
+
+    def _palette(self, n: int):
+        """(per-vertex palette index (n,) float32, matrices) from the modelview events."""
+        ats = [at // 4 for at, _m in self.mv_events]
+        matrices = [m for _at, m in self.mv_events]
+        counts = np.diff(np.array(ats + [n], dtype=np.int64))
+        index = np.repeat(np.arange(len(ats), dtype=np.float32), counts)
+        return index, matrices
 
     def _expand_materials(self, n: int, front, back) -> np.ndarray:
         out = np.empty((n, MATERIAL_STRIDE), dtype=np.float32)
@@ -195,13 +244,14 @@ class ImmediateRecorder:
         return out
 
     _LISTS = ("verts", "normal_ev", "color_ev", "tex_ev", "edge_idx", "edge_val",
-              "material_events")
+              "material_events", "mv_events")
 
     def snapshot(self) -> dict:
         """A copy of the pending batch, for :meth:`restore` (the lists are copied; the list
         objects themselves stay, since the GL entry points hold their bound methods)."""
         snap = {name: list(getattr(self, name)) for name in self._LISTS}
         snap["runs"] = [list(r) for r in self.runs]
+        snap["mv_events"] = [list(e) for e in self.mv_events]
         for name in ("open", "base_normal", "base_color", "base_tex", "base_edge"):
             snap[name] = getattr(self, name)
         return snap

@@ -16,11 +16,12 @@ class _Buffers:
         self.mbo: moderngl.Buffer | None = None
         self.ibo: moderngl.Buffer | None = None
         self.ebo: moderngl.Buffer | None = None  # per-vertex edge flags (polygon mode pass)
+        self.xbo: moderngl.Buffer | None = None  # per-vertex matrix palette index
         self._vaos: dict[tuple, moderngl.VertexArray] = {}
 
     def vao(self, program: moderngl.Program, *, materials: bool, edges: bool = False,
-            indexed: bool = True) -> moderngl.VertexArray:
-        key = (program.glo, materials, edges, indexed)
+            indexed: bool = True, palette: bool = False) -> moderngl.VertexArray:
+        key = (program.glo, materials, edges, indexed, palette)
         vao = self._vaos.get(key)
         if vao is None:
             content = [(self.vbo, FORMAT, *ATTRIBUTES)]
@@ -28,6 +29,8 @@ class _Buffers:
                 content.append((self.mbo, MATERIAL_FORMAT, *MATERIAL_ATTRIBUTES))
             if edges and self.ebo is not None:
                 content.append((self.ebo, "1f", "in_edge"))
+            if palette and self.xbo is not None:
+                content.append((self.xbo, "1f", "in_matrix"))
             vao = self.mgl.vertex_array(program, content,
                                         index_buffer=self.ibo if indexed else None,
                                         index_element_size=4, skip_errors=True)
@@ -41,10 +44,10 @@ class _Buffers:
 
     def release(self) -> None:
         self._drop_vaos()
-        for b in (self.vbo, self.mbo, self.ibo, self.ebo):
+        for b in (self.vbo, self.mbo, self.ibo, self.ebo, self.xbo):
             if b is not None:
                 b.release()
-        self.vbo = self.mbo = self.ibo = self.ebo = None
+        self.vbo = self.mbo = self.ibo = self.ebo = self.xbo = None
 
 
 #: Batches at least this large orphan the stream buffer before writing (a fresh store, so a GPU
@@ -79,7 +82,8 @@ class StreamSource(_Buffers):
         self.uploads += 1
 
     def upload(self, vertices: np.ndarray, indices: np.ndarray | None,
-               materials: np.ndarray | None = None, edges: np.ndarray | None = None) -> None:
+               materials: np.ndarray | None = None, edges: np.ndarray | None = None,
+               matrix_index: np.ndarray | None = None) -> None:
         """``indices`` None: the batch is drawn unindexed, the index buffer is left as it is."""
         self._fit("vbo", vertices)
         if indices is not None or self.ibo is None:
@@ -89,11 +93,15 @@ class StreamSource(_Buffers):
             self._fit("mbo", materials)
         if edges is not None:
             self._fit("ebo", edges)
+        if matrix_index is not None:
+            self._fit("xbo", matrix_index)
         # Every buffer must exist for the vertex-array cache keys to be valid.
         if self.mbo is None:
             self._fit("mbo", np.zeros(34, np.float32))
         if self.ebo is None:
             self._fit("ebo", np.zeros(1, np.float32))
+        if self.xbo is None:
+            self._fit("xbo", np.zeros(1, np.float32))
 
 
 class StaticSource(_Buffers):

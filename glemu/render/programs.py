@@ -112,7 +112,7 @@ class ProgramCache:
                 numbered += [f"{i + 1:4d}: {line}" for i, line in enumerate(text.splitlines())]
             raise ShaderCompileError(f"{exc}\n" + "\n".join(numbered)) from exc
         self.compilations += 1
-        for binding, block in enumerate(("Transform", "Lighting", "Fragment")):
+        for binding, block in enumerate(("Transform", "Lighting", "Fragment", "Palette")):
             if block in prog:
                 prog[block].binding = binding
         if "u_texture0" in prog:

@@ -49,7 +49,10 @@ class Renderer:
         self.stream = StreamSource(mgl)
         self.poly_stream = StreamSource(mgl)
         self._ubo = [mgl.buffer(reserve=size, dynamic=True) for size in
-                     (uniforms.TRANSFORM_SIZE, uniforms.LIGHTING_SIZE, uniforms.FRAGMENT_SIZE)]
+                     (uniforms.TRANSFORM_SIZE, uniforms.LIGHTING_SIZE, uniforms.FRAGMENT_SIZE,
+                      uniforms.PALETTE_SIZE * uniforms.PALETTE_ENTRY_SIZE)]
+        #: modelview matrices one batch can carry (glemu.context.Context.matrix_joins_batch)
+        self.palette_size = uniforms.PALETTE_SIZE
         self.activate()
         self._uploaded: list = [None, None, None]
         self.uniform_uploads = 0
@@ -97,11 +100,13 @@ class Renderer:
 
     def make_key(self, per_vertex_material: bool, poly_output: int = 0,
                  poly_faces: int = 0, points: bool = False,
-                 filled: bool = False, stippled_lines: bool = False) -> tuple[ShaderKey, object]:
+                 filled: bool = False, stippled_lines: bool = False,
+                 palette: bool = False) -> tuple[ShaderKey, object]:
         """The shader key of the current state (and the texture it samples, or None).  Keys
         are looked up by the raw state values they are made of, not rebuilt per draw.
         ``points``: the draw rasterizes points (GL_POINTS, or glPolygonMode(GL_POINT) when
-        ``poly_output`` is 2); ``filled``: it rasterizes filled polygons."""
+        ``poly_output`` is 2); ``filled``: it rasterizes filled polygons; ``palette``: the
+        vertices carry matrix palette indices."""
         st = self.state
         lt = st.lighting
         tex_key, tex = self._texture_key()
@@ -111,12 +116,14 @@ class Renderer:
                tex_key, fog.enabled and fog.mode, color.alpha_test and color.alpha_func,
                tuple(t.clip_enabled), t.normalize, t.rescale_normal, poly_output, poly_faces,
                points and (st.point.smooth or 2), filled and st.polygon.stipple, stippled_lines,
-               texgen)
+               texgen, palette)
         key = self._keys.get(raw)
         if key is None:
-            key = self._keys[raw] = self._build_key(tex_key, per_vertex_material, poly_output,
-                                                    poly_faces, points, filled, stippled_lines,
-                                                    texgen)
+            key = self._build_key(tex_key, per_vertex_material, poly_output, poly_faces, points,
+                                  filled, stippled_lines, texgen)
+            if palette:
+                key = replace(key, matrix_palette=True)
+            self._keys[raw] = key
         return key, tex
 
     def _build_key(self, tex_key, per_vertex_material: bool, poly_output: int,
@@ -208,9 +215,11 @@ class Renderer:
             self.uniform_uploads += 1
 
     # -- Mesa's quad split ----------------------------------------------------------------------
-    def mesa_quad_split(self, positions: np.ndarray) -> np.ndarray | None:
+    def mesa_quad_split(self, positions: np.ndarray, modelview=None) -> np.ndarray | None:
         """For a GL_QUADS run of a non-indexed draw (immediate mode, glDrawArrays) with object
         coordinates ``positions`` (n, 4): per quad, whether Mesa splits it along v0-v2.
+        ``modelview``: the glm.mat4 the run was specified under, when not the current one (a
+        batch with a matrix palette).
 
         GL leaves the split to the implementation (section 2.6.1).  Mesa's llvmpipe splits
         quads along v0-v2 where it rasterizes them itself: smooth shading (flat shading takes
@@ -228,9 +237,9 @@ class Renderer:
             return None
         t = st.transform
         pos = np.asarray(positions, dtype=np.float32)
+        mv = t.modelview.top if modelview is None else modelview
         # glm matrices list their columns: row vectors times to_list() are M · v.
-        mv = np.array(t.modelview.top.to_list(), dtype=np.float32)
-        eye = pos @ mv
+        eye = pos @ np.array(mv.to_list(), dtype=np.float32)
         clip = eye @ np.array(t.projection.top.to_list(), dtype=np.float32)
         inside = np.all(np.abs(clip[:, :3]) <= clip[:, 3:4], axis=1)
         for i, on in enumerate(t.clip_enabled):
@@ -244,9 +253,10 @@ class Renderer:
         return _FACE_BITS[p.cull_face_mode] if p.cull_face else 0
 
     def _program(self, per_vertex_material: bool, poly_output: int = 0, poly_faces: int = 0,
-                 points: bool = False, filled: bool = False, stippled_lines: bool = False):
+                 points: bool = False, filled: bool = False, stippled_lines: bool = False,
+                 palette: bool = False):
         key, tex = self.make_key(per_vertex_material, poly_output, poly_faces, points, filled,
-                                 stippled_lines)
+                                 stippled_lines, palette)
         prog = self.programs.get(key)
         if tex is not None:
             self.textures.sync(tex).use(0)
@@ -254,16 +264,23 @@ class Renderer:
         return key, prog
 
     def draw_dynamic(self, vertices: np.ndarray, materials: np.ndarray | None,
-                     segments: list, content_key=None) -> None:
+                     segments: list, content_key=None, palette=None) -> None:
         """Draw a batch from immediate mode or client arrays (uploaded to the stream buffers).
 
         ``content_key``: a value that determines ``vertices`` and ``segments`` completely (the
         client arrays' bytes, pointers, current values, mode and range); kept with the upload,
         so that :meth:`redraw_stream` can draw the same batch again without uploading it.
+        ``palette``: (per-vertex index, modelview matrices) when the modelview changed between
+        the batch's blocks (ImmediateRecorder.take); the matrices go to the Palette block.
         """
         self._stream_content = None
         if not segments or not len(vertices):
             return
+        if palette is not None:
+            if self.capture is not None:
+                raise AssertionError("a matrix palette batch in selection / feedback mode")
+            self._ubo[3].write(b"".join([uniforms.palette_entry(m) for m in palette[1]]))
+            self.uniform_uploads += 1
         if self.capture is not None:  # glRenderMode(GL_SELECT / GL_FEEDBACK): no drawing
             for base, idx, edges in segments:
                 self.capture.record(self.state, base, vertices, idx, edges, materials)
@@ -277,10 +294,11 @@ class Renderer:
             all_idx = np.ascontiguousarray(indexed[0], dtype=np.int32)
         elif indexed:
             all_idx = np.concatenate(indexed).astype(np.int32, copy=False)
-        self.stream.upload(vertices, all_idx, materials)
-        if content_key is not None and materials is None:
+        self.stream.upload(vertices, all_idx, materials,
+                           matrix_index=palette[0] if palette is not None else None)
+        if content_key is not None and materials is None and palette is None:
             self._stream_content = (content_key, vertices, segments, direct)
-        self._draw_stream(vertices, materials, segments, direct)
+        self._draw_stream(vertices, materials, segments, direct, palette is not None)
 
     def redraw_stream(self, content_key) -> bool:
         """Draw the last dynamic batch again from the stream buffers, without uploading it, if
@@ -292,14 +310,14 @@ class Renderer:
         self._draw_stream(vertices, None, segments, direct)
         return True
 
-    def _draw_stream(self, vertices, materials, segments, direct) -> None:
+    def _draw_stream(self, vertices, materials, segments, direct, palette=False) -> None:
         first = 0
         for (base, idx, edges), vertex_first in zip(segments, direct):
             n = len(idx)
             if n:
                 self._draw(self.stream, base, first, n, materials is not None,
                            lambda idx=idx, edges=edges: (vertices, idx, materials, edges),
-                           vertex_first)
+                           vertex_first, palette)
             if vertex_first is None:
                 first += n
 
@@ -319,14 +337,20 @@ class Renderer:
                            source.direct.get(first))
 
     def _draw(self, source: _Buffers, base: int, first: int, count: int,
-              has_materials: bool, expand, vertex_first: int | None = None) -> None:
+              has_materials: bool, expand, vertex_first: int | None = None,
+              palette: bool = False) -> None:
         """Draw ``count`` indices from ``first`` of ``source``'s index buffer - or, when
         ``vertex_first`` is given, ``count`` vertices from that one, unindexed (the indices
-        are that run of vertices)."""
+        are that run of vertices).  ``palette``: the vertices carry matrix palette indices
+        (never with polygon modes or line stipple: Context.matrix_joins_batch)."""
         st = self.state
         pv_mat = has_materials and st.lighting.enabled
         user_cull = self._user_cull_bits()
         poly = st.polygon
+        if palette and (base == P.GL_TRIANGLES and (poly.mode_front != GL_FILL
+                                                    or poly.mode_back != GL_FILL)
+                        or base == P.GL_LINES and st.line.stipple):
+            raise AssertionError("a matrix palette batch under a polygon mode or line stipple")
         if base == P.GL_TRIANGLES and (poly.mode_front != GL_FILL or poly.mode_back != GL_FILL):
             self._draw_polygon_modes(source, first, count, pv_mat, user_cull, expand)
             return
@@ -337,13 +361,14 @@ class Renderer:
             return
         cull = _CULL_FOR_KEEP[3 & ~user_cull] if base == P.GL_TRIANGLES and user_cull else None
         _key, prog = self._program(pv_mat, points=base == P.GL_POINTS,
-                                   filled=base == P.GL_TRIANGLES)
+                                   filled=base == P.GL_TRIANGLES, palette=palette)
         self.pipeline.apply(st, cull=cull, clip_mask=_key.clip_mask, base_mode=base)
         if vertex_first is None:
-            source.vao(prog, materials=pv_mat).render(base, vertices=count, first=first)
+            source.vao(prog, materials=pv_mat, palette=palette).render(base, vertices=count,
+                                                                       first=first)
         else:
-            source.vao(prog, materials=pv_mat, indexed=False).render(base, vertices=count,
-                                                                     first=vertex_first)
+            source.vao(prog, materials=pv_mat, indexed=False, palette=palette).render(
+                base, vertices=count, first=vertex_first)
         self.draw_calls += 1
 
     def line_stipple_counters(self, vertices: np.ndarray, idx: np.ndarray,

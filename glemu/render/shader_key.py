@@ -9,6 +9,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from glemu.render.uniforms import PALETTE_SIZE
+
 # Shade model codes.
 SMOOTH, FLAT, PHONG = 0, 1, 2
 # Texture environment modes (TEX_ENV in ff.frag) and base formats (TEX_FORMAT).
@@ -62,6 +64,9 @@ class ShaderKey:
     polygon_stipple: bool = False
     #: a GL_LINES draw with GL_LINE_STIPPLE on (shaders/line_stipple.geom, ff.frag).
     line_stipple: bool = False
+    #: a batch whose vertices carry an index into a palette of modelview matrices (modelview
+    #: commands between its blocks, glemu.context.Context.matrix_joins_batch).
+    matrix_palette: bool = False
 
     def defines(self) -> dict[str, str]:
         d: dict[str, str] = {}
@@ -120,4 +125,7 @@ class ShaderKey:
             d["POINT_SNAP"] = "1"
         if self.point_smooth:
             d["POINT_SMOOTH"] = "1"
+        if self.matrix_palette:
+            d["MATRIX_PALETTE"] = "1"
+            d["PALETTE_SIZE"] = str(PALETTE_SIZE)
         return d

@@ -46,15 +46,41 @@ def aliased_line_width(width: float) -> float:
     return float(max(math.floor(width + 0.5), 1))
 
 
+def normal_matrix(mv: glm.mat4) -> glm.mat3:
+    """Section 2.11.3: normals are transformed by the inverse transpose of the modelview's
+    upper 3x3."""
+    return glm.transpose(glm.inverse(glm.mat3(mv)))
+
+
+def rescale_factor(mv: glm.mat4) -> float:
+    """The GL_RESCALE_NORMAL factor (section 2.11.3): 1 / the length of the third row of the
+    inverse modelview's upper 3x3."""
+    inv = glm.inverse(mv)
+    r = math.sqrt(inv[0][2] ** 2 + inv[1][2] ** 2 + inv[2][2] ** 2)
+    return 1.0 / r if r > 0.0 else 1.0
+
+
+#: One entry of the Palette block (shaders/blocks.glsl): the modelview, then the normal matrix's
+#: columns as vec4 (the first's w: the GL_RESCALE_NORMAL factor).
+PALETTE_ENTRY_SIZE = 64 + 3 * 16
+#: Entries of the Palette block: 128 x 112 bytes fit GL 3.3's minimum uniform block size
+#: (16 KB), so every driver takes it.
+PALETTE_SIZE = 128
+_NM = struct.Struct("12f")
+
+
+def palette_entry(mv: glm.mat4) -> bytes:
+    nm = normal_matrix(mv)
+    c0, c1, c2 = nm[0], nm[1], nm[2]
+    return mv.to_bytes() + _NM.pack(c0.x, c0.y, c0.z, rescale_factor(mv),
+                                    c1.x, c1.y, c1.z, 0.0, c2.x, c2.y, c2.z, 0.0)
+
+
 def transform_block(state: GLState) -> bytes:
     t = state.transform
     mv = t.modelview.top
-    nm = glm.mat4(glm.transpose(glm.inverse(glm.mat3(mv))))
-    # GL_RESCALE_NORMAL factor (section 2.11.3): 1 / length of the third row of the inverse
-    # modelview's upper 3x3.
-    inv = glm.inverse(mv)
-    r = math.sqrt(inv[0][2] ** 2 + inv[1][2] ** 2 + inv[2][2] ** 2)
-    rescale = 1.0 / r if r > 0.0 else 1.0
+    nm = glm.mat4(normal_matrix(mv))
+    rescale = rescale_factor(mv)
     planes = _plane_bytes(t)
     misc = _F4.pack(rescale, aliased_point_size(state.point.size),
                     smooth_point_size(state.point.size), 0.0)
