@@ -382,6 +382,11 @@ class Context:
             segs.append((base, first, len(idx), edges))
             first += len(idx)
         indices = np.concatenate(idx_parts) if idx_parts else np.empty(0, np.int32)
+        compiled_indices, remap = indices, None
+        shared = DL.share_vertices(vertices, materials, indices)
+        if shared is not None:
+            vertices, materials, indices, remap = shared
+            segments = [(base, indices[f:f + c], edges) for base, f, c, edges in segs]
         inherit = DL.inherited_rows(vertices)
         filled = vertices
         if inherit:
@@ -394,6 +399,8 @@ class Context:
                 mat_inherit = None
         source = StaticSource(self.mgl, filled, indices,
                               np.nan_to_num(materials) if materials is not None else None)
+        if remap is not None:
+            source.compiled_order = (remap, compiled_indices)
         for (_base, idx, _edges), (_b, seg_first, _c, _e) in zip(segments, segs):
             vertex_first = identity_first(idx)
             if vertex_first is not None:

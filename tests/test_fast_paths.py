@@ -338,3 +338,53 @@ def test_joined_quads_split_as_mesa_splits_them(diff):
             gl.glEnd()
 
     diff.compare(scene).assert_close(max_pixels=0, min_drawn=1000)
+
+
+def _grid_mesh(gl, n=6, colour_from=None, material_every=0):
+    """A lit n x n grid as GL_TRIANGLES: every inner vertex is repeated by six triangles."""
+    def vertex(i, j):
+        x, y = -0.9 + 1.8 * i / n, -0.9 + 1.8 * j / n
+        nz = np.array([0.3 * (i / n - 0.5), 0.3 * (j / n - 0.5), 1.0])
+        gl.glNormal3f(*(nz / np.linalg.norm(nz)).tolist())
+        if colour_from is not None:
+            gl.glColor3f(*colour_from(i, j))
+        gl.glVertex2f(x, y)
+
+    gl.glBegin(gl.GL_TRIANGLES)
+    for j in range(n):
+        for i in range(n):
+            if material_every and (i + j * n) % material_every == 0:
+                gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.3, 0.9 - 0.02 * i, 0.4, 1.0))
+            for a, b in ((i, j), (i + 1, j), (i + 1, j + 1), (i, j), (i + 1, j + 1), (i, j + 1)):
+                vertex(a, b)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("variant", ["plain", "inherited-colour", "flat", "materials"])
+def test_display_list_stores_shared_vertices_once(diff, variant):
+    """A compiled mesh keeps each distinct vertex once (display_lists.share_vertices) and
+    draws indexed: the frame is Mesa's, with an inherited colour (the list's NaN rows filled at
+    execution), flat shading (the provoking vertex) and per-vertex materials."""
+    import glemu.GL as EGL
+
+    def scene(gl):
+        _lit(gl)
+        if variant == "inherited-colour":
+            gl.glDisable(gl.GL_LIGHTING)
+        if variant == "flat":
+            gl.glShadeModel(gl.GL_FLAT)
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, gl.GL_COMPILE)
+        _grid_mesh(gl, colour_from=(lambda i, j: (0.1 * i, 0.5, 0.1 * j)) if variant == "flat"
+                   else None, material_every=5 if variant == "materials" else 0)
+        gl.glEndList()
+        gl.glColor3f(0.9, 0.4, 0.1)  # what the list's vertices inherit
+        gl.glCallList(lst)
+        if gl is EGL:
+            item = diff.glemu.lists[lst].items[0][1]
+            stored.append(len(item.source.vertices))
+        gl.glDeleteLists(lst, 1)
+
+    stored: list[int] = []
+    diff.compare(scene).assert_close(max_pixels=0, min_drawn=2000)
+    assert stored and stored[0] < 6 * 6 * 6 * 0.75  # 216 compiled vertices, shared

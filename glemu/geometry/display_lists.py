@@ -46,6 +46,40 @@ class DisplayList:
         self.items.clear()
 
 
+#: Compiled geometry whose distinct vertices are at most this fraction of its vertices is stored
+#: indexed, each distinct vertex once (:func:`share_vertices`).
+SHARE_MAX_FRACTION = 0.75
+
+
+def share_vertices(vertices: np.ndarray, materials: np.ndarray | None, indices: np.ndarray):
+    """Compiled geometry with each distinct vertex stored once: (vertices, materials, indices,
+    remap) or None when too few vertices repeat to pay for an index buffer; ``remap[i]`` is
+    where vertex i went (feedback mode reports the vertices in their compiled order).
+
+    Rows are the same vertex when all their bytes agree - every attribute, the per-vertex
+    materials, and the NaN of attributes inherited at execution - so the vertex stage computes
+    the same result for either, and the frame cannot change.  Mesa's display lists do the
+    same (vbo_save merges identical vertices); on llvmpipe, whose draw module shades each
+    vertex of an indexed draw once per chunk, a mesh of shared vertices then costs a sixth of
+    the vertex work.  Distinct vertices keep the order of their first use (locality)."""
+    n = len(vertices)
+    if n < 4:
+        return None
+    rows = vertices if materials is None else np.hstack((vertices, materials))
+    rows = np.ascontiguousarray(rows, dtype=np.float32)
+    keys = rows.view(np.dtype((np.void, rows.itemsize * rows.shape[1]))).ravel()
+    _unique, first, inverse = np.unique(keys, return_index=True, return_inverse=True)
+    if len(first) > SHARE_MAX_FRACTION * n:
+        return None
+    order = np.argsort(first, kind="stable")
+    rank = np.empty(len(order), dtype=np.int32)
+    rank[order] = np.arange(len(order), dtype=np.int32)
+    keep = first[order]
+    remap = rank[inverse.reshape(-1)]
+    new_indices = remap[np.asarray(indices, dtype=np.int64)].astype(np.int32)
+    return (vertices[keep], None if materials is None else materials[keep], new_indices, remap)
+
+
 def inherited_rows(vertices: np.ndarray) -> dict:
     out = {}
     for name, sl in (("normal", NRM), ("color", COL), ("texcoord", TEX)):

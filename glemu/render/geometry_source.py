@@ -120,6 +120,9 @@ class StaticSource(_Buffers):
         #: first index -> first vertex, for segments that are a run of vertices (drawn
         #: unindexed); filled by whoever builds the segments
         self.direct: dict[int, int] = {}
+        #: (compiled vertex -> stored vertex, the indices as compiled) when identical vertices
+        #: are stored once (display_lists.share_vertices), else None
+        self.compiled_order: tuple[np.ndarray, np.ndarray] | None = None
 
 
     def rewrite_vertices(self, vertices: np.ndarray) -> None:
@@ -129,3 +132,12 @@ class StaticSource(_Buffers):
     def expanded_data(self, first: int, count: int, edges):
         """(vertices, indices, materials, edges) of one segment, for the polygon-mode pass."""
         return self.vertices, self.indices[first:first + count], self.materials, edges
+
+    def compiled_data(self, first: int, count: int, edges):
+        """:meth:`expanded_data` with the vertices and indices as the list compiled them (for
+        selection and feedback, which report them in that order)."""
+        if self.compiled_order is None:
+            return self.expanded_data(first, count, edges)
+        remap, indices = self.compiled_order
+        m = self.materials[remap] if self.materials is not None else None
+        return self.vertices[remap], indices[first:first + count], m, edges
