@@ -326,7 +326,7 @@ class Renderer:
         if self.capture is not None:
             for base, first, count, edges in segments:
                 if count:
-                    vertices, idx, m, e = source.expanded_data(first, count, edges)
+                    vertices, idx, m, e = source.compiled_data(first, count, edges)
                     self.capture.record(self.state, base, vertices, idx, e,
                                         m if source.has_materials else None)
             return
