@@ -21,7 +21,7 @@ from glemu.backends import Backend, open_headless
 from glemu.backends.rawgl import RawGL
 from glemu.error import GLError, NoContext
 from glemu.geometry import display_lists as DL
-from glemu.geometry.immediate import ImmediateRecorder
+from glemu.geometry.immediate import REC_STRIDE, ImmediateRecorder
 from glemu.geometry.primitives import identity_first
 from glemu.render.feedback import SelectFeedbackState
 from glemu.render.framebuffer import Framebuffer
@@ -253,7 +253,7 @@ class Context:
                 or st.line.stipple or st.polygon.mode_front != GL_FILL
                 or st.polygon.mode_back != GL_FILL):
             return False
-        return (len(rec.verts) <= 4 * PALETTE_BATCH_MAX_VERTICES
+        return (len(rec.verts) <= REC_STRIDE * PALETTE_BATCH_MAX_VERTICES
                 and len(rec.mv_events) + 2 <= self.renderer.palette_size)
 
     def run_in_batch(self, name: str, fn: Callable, *args: Any) -> Any:
@@ -310,8 +310,9 @@ class Context:
             return
         self._draw_batch()
 
-    def _draw_batch(self) -> None:
-        """Draw what the recorder holds as immediate mode, then empty it."""
+    def _draw_batch(self, fill_normal=None) -> None:
+        """Draw what the recorder holds as immediate mode, then empty it (``fill_normal``: the
+        value of the NaN normals of a GL_COMPILE_AND_EXECUTE chunk)."""
         rec = RECORDER
         if not rec.runs and not rec.material_events:
             self._sync_current_from_recorder()
@@ -321,7 +322,8 @@ class Context:
         # take() empties the recorder: read what its attribute calls leave current first.
         last = rec.last_normal(), rec.last_color(), rec.last_tex(), rec.last_edge()
         vertices, materials, segments, mat_events, palette = rec.take(
-            lt.materials[0], lt.materials[1], quad_split=self.renderer.mesa_quad_split)
+            lt.materials[0], lt.materials[1], quad_split=self.renderer.mesa_quad_split,
+            fill_normal=fill_normal)
         self.renderer.draw_dynamic(vertices, materials, segments, palette=palette)
         self._apply_material_events(mat_events)
         self._sync_current_from_recorder(last)
@@ -367,11 +369,13 @@ class Context:
         if executed is not None:
             rec.restore(executed)
             cur = self.state.current
-            rec.base_normal, rec.base_color, rec.base_tex = cur.normal, cur.color, cur.texcoord
+            if np.isnan(rec.normal[0][0]):  # the chunk set no normal: the current one stays
+                rec.normal[0] = cur.normal
+            rec.base_color, rec.base_tex = cur.color, cur.texcoord
             rec.base_edge = cur.edge_flag
-            self._draw_batch()
+            self._draw_batch(fill_normal=cur.normal)
         rec.open = True
-        rec.base_normal, rec.base_color, rec.base_tex = DL.NAN3, DL.NAN4, DL.NAN4
+        rec.normal[0], rec.base_color, rec.base_tex = DL.NAN3, DL.NAN4, DL.NAN4
 
     def _make_geometry(self, vertices, materials, segments) -> DL.GeometryItem:
         from glemu.render.geometry_source import StaticSource

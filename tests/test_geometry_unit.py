@@ -16,7 +16,7 @@ from glemu.context import GLErrorCode
 from glemu.geometry import display_lists as DL
 from glemu.geometry import primitives as P
 from glemu.geometry.client_arrays import ArrayPointer, as_raw, buffer_offset
-from glemu.geometry.immediate import ImmediateRecorder, _expand
+from glemu.geometry.immediate import REC_STRIDE, ImmediateRecorder, _expand
 from glemu.geometry.vertices import COL, POS
 from glemu.render.uniforms import aliased_point_size
 from glemu.state import GLState
@@ -146,12 +146,14 @@ def test_incomplete_primitives_dropped():
 
 # -- the immediate-mode recorder ---------------------------------------------------------------
 def test_expand_events():
-    # base applies before the first event; each event from its vertex on (4 floats a vertex)
-    out = _expand(5, (1.0, 1.0, 1.0), [4, 12], [0.5, 0.5, 0.5, 0.2, 0.3, 0.4], 3)
+    # base applies before the first event; each event from its vertex on (REC_STRIDE floats a
+    # vertex)
+    k = REC_STRIDE
+    out = _expand(5, (1.0, 1.0, 1.0), [k, 3 * k], [0.5, 0.5, 0.5, 0.2, 0.3, 0.4], 3)
     assert out.tolist() == [[1, 1, 1], [0.5, 0.5, 0.5], [0.5, 0.5, 0.5],
                             pytest.approx([0.2, 0.3, 0.4]), pytest.approx([0.2, 0.3, 0.4])]
     # two events before one vertex: the last wins
-    out = _expand(2, (0.0,), [0, 0, 4], [1.0, 2.0, 3.0], 1)
+    out = _expand(2, (0.0,), [0, 0, k], [1.0, 2.0, 3.0], 1)
     assert out.reshape(-1).tolist() == [2.0, 3.0]
     assert _expand(3, (7.0, 8.0), [], [], 2).tolist() == [7.0, 8.0]
 
@@ -161,7 +163,7 @@ def _record(rec, mode, verts, colors=None):
     for i, v in enumerate(verts):
         if colors is not None:
             rec.color_ev.extend((len(rec.verts), *colors[i]))  # as glColor4f records it
-        rec.verts.extend((*v, 0.0, 1.0))
+        rec.verts.extend((*v, 0.0, 1.0, *rec.normal[0]))  # as glVertex2f records it
     rec.end()
 
 
@@ -209,7 +211,7 @@ def test_recorder_snapshot_restore_keeps_list_objects():
     rec.reset()
     assert rec.verts == [] and not rec.open
     rec.restore(snap)
-    assert rec.verts is verts and rec.verts == [1, 2, 0.0, 1.0] and rec.open
+    assert rec.verts is verts and rec.verts == [1, 2, 0.0, 1.0, 0.0, 0.0, 1.0] and rec.open
     assert rec.runs == [[P.GL_POINTS, 0, 1]] and rec.last_color() == (0.5, 0.5, 0.5, 1.0)
 
 
@@ -375,7 +377,8 @@ def test_recorder_matrix_palette():
     rec.modelview_changed(c)
     _record(rec, P.GL_TRIANGLES, [(0, 0), (1, 0), (0, 1)])
     rec.modelview_changed(a)  # after the last vertex: an entry no vertex uses
-    assert rec.mv_events == [[0, a], [16, b], [48, c], [60, a]]
+    k = REC_STRIDE
+    assert rec.mv_events == [[0, a], [4 * k, b], [12 * k, c], [15 * k, a]]
     seen = []
 
     def split(pos, modelview=None):
@@ -393,3 +396,17 @@ def test_recorder_matrix_palette():
     assert quads[1][:6].tolist() == [0, 1, 3, 1, 2, 3]
     assert quads[1][6:12].tolist() == [4, 5, 6, 4, 6, 7]
     assert rec.mv_events == []
+
+
+def test_recorded_floats_convert_as_glfloat():
+    """The recorder's list -> float32 conversion (struct, with numpy's as the fallback) rounds
+    to nearest and turns values beyond float32's range into +-inf, as a GLfloat conversion."""
+    from glemu.geometry.immediate import _floats
+
+    values = [0.1, 1e39, -1e39, float("nan"), 2, np.float32(3.5), 16777217.0]
+    out = _floats(values)
+    assert out.dtype == np.float32
+    with np.errstate(over="ignore"):
+        expected = np.array(values, dtype=np.float64).astype(np.float32)
+    assert np.array_equal(out, expected, equal_nan=True)
+    assert _floats([16777217.0], np.float64).tolist() == [16777217.0]

@@ -18,6 +18,7 @@ import numpy as np
 from glemu.commands import evaluators as EV
 from glemu.commands.errors import GL_INVALID_ENUM, GL_INVALID_OPERATION
 from glemu.context import RECORDER
+from glemu.geometry.immediate import REC_STRIDE
 from glemu.GL import _immediate as IM
 from glemu.GL._immediate import _ctx
 
@@ -107,17 +108,20 @@ def _emit(ev: dict) -> None:
     verts = _rec.verts
     n = pos.shape[0]
     base = len(verts)
-    at = np.arange(base, base + 4 * n, 4, dtype=np.float64)[:, None]
+    at = np.arange(base, base + REC_STRIDE * n, REC_STRIDE, dtype=np.float64)[:, None]
     restore = []
-    # attribute events are flat: the float count of ``verts`` at the call, then the values
-    for kind, events, last in (("normal", _rec.normal_ev, _rec.last_normal),
-                               ("color", _rec.color_ev, _rec.last_color),
+    # colour and texture events are flat: the float count of ``verts`` at the call, then the
+    # values; the normal is recorded with each vertex (the current one where no map gives it)
+    for kind, events, last in (("color", _rec.color_ev, _rec.last_color),
                                ("tex", _rec.tex_ev, _rec.last_tex)):
         a = ev.get(kind)
         if a is not None:
             restore.append((events, last()))
             events.extend(np.hstack((at, a.reshape(n, -1))).ravel().tolist())
-    verts.extend(pos.ravel().tolist())
+    normals = ev.get("normal")
+    if normals is None:
+        normals = np.broadcast_to(np.asarray(_rec.normal[0], dtype=np.float64), (n, 3))
+    verts.extend(np.hstack((pos.reshape(n, 4), normals.reshape(n, 3))).ravel().tolist())
     end = len(verts)
     for events, prev in restore:
         events.extend((end, *prev))

@@ -1,8 +1,10 @@
 """glBegin / glEnd and the per-vertex calls (GL 2.1 specification, sections 2.6 and 2.7).
 
-These are the hot path: glVertex is one list extend on the shared recorder; an attribute call
-between glBegin and glEnd (or between blocks of one pending batch) records an event, elsewhere it
-sets the current value.  Integer forms are converted as Table 2.9 specifies.
+These are the hot path: glVertex is one list extend on the shared recorder (its position and the
+current normal); glNormal within a pending batch sets the recorder's normal cell, another
+attribute call between glBegin and glEnd (or between blocks of one pending batch) records an
+event; elsewhere they set the current value.  Integer forms are converted as Table 2.9
+specifies.
 """
 from __future__ import annotations
 
@@ -10,12 +12,13 @@ from glemu import _current
 from glemu.commands import lighting as L
 from glemu.commands.errors import GL_INVALID_ENUM, GL_INVALID_OPERATION
 from glemu.context import RECORDER, current
+from glemu.geometry.immediate import REC_STRIDE
 from glemu.geometry.primitives import PRIMITIVE_MODES
 
 _rec = RECORDER
 _verts = _rec.verts
 _vext = _verts.extend
-_n_ev = _rec.normal_ev.extend
+_normal = _rec.normal  # the one-element cell of the current normal while a batch is open
 _c_ev = _rec.color_ev.extend
 _t_ev = _rec.tex_ev.extend
 _e_idx = _rec.edge_idx.append
@@ -55,27 +58,27 @@ def glEnd():
 
 # -- vertices ----------------------------------------------------------------------------------
 def glVertex2f(x, y):
-    _vext((x, y, 0.0, 1.0))
+    _vext((x, y, 0.0, 1.0) + _normal[0])
 
 
 def glVertex3f(x, y, z):
-    _vext((x, y, z, 1.0))
+    _vext((x, y, z, 1.0) + _normal[0])
 
 
 def glVertex4f(x, y, z, w):
-    _vext((x, y, z, w))
+    _vext((x, y, z, w) + _normal[0])
 
 
 def glVertex2fv(v):
-    _vext((v[0], v[1], 0.0, 1.0))
+    _vext((v[0], v[1], 0.0, 1.0) + _normal[0])
 
 
 def glVertex3fv(v):
-    _vext((v[0], v[1], v[2], 1.0))
+    _vext((v[0], v[1], v[2], 1.0) + _normal[0])
 
 
 def glVertex4fv(v):
-    _vext((v[0], v[1], v[2], v[3]))
+    _vext((v[0], v[1], v[2], v[3]) + _normal[0])
 
 
 def glVertex(*args):
@@ -84,11 +87,11 @@ def glVertex(*args):
         args = tuple(args[0])
     n = len(args)
     if n == 2:
-        _vext((args[0], args[1], 0.0, 1.0))
+        _vext((args[0], args[1], 0.0, 1.0) + _normal[0])
     elif n == 3:
-        _vext((args[0], args[1], args[2], 1.0))
+        _vext((args[0], args[1], args[2], 1.0) + _normal[0])
     elif n == 4:
-        _vext(args)
+        _vext((args[0], args[1], args[2], args[3]) + _normal[0])
     else:
         raise TypeError(f"glVertex takes 2, 3 or 4 coordinates, got {n}")
 
@@ -104,7 +107,7 @@ glVertex4dv = glVertex4iv = glVertex4sv = glVertex4fv
 # -- normals -------------------------------------------------------------------------------------
 def glNormal3f(x, y, z):
     if _rec.open:
-        _n_ev((len(_verts), x, y, z))
+        _normal[0] = (x, y, z)
     else:
         _ctx().state.current.normal = (x, y, z)
 
@@ -315,7 +318,7 @@ def _joins_batch(ctx) -> bool:
     GL_PHONG_WIN, whose per-fragment path would interpolate the per-vertex material."""
     if ctx.compiling is not None:
         return True
-    return (len(_verts) <= 4 * _MATERIAL_BATCH_MAX_VERTICES
+    return (len(_verts) <= REC_STRIDE * _MATERIAL_BATCH_MAX_VERTICES
             and ctx.state.lighting.shade_model != _GL_PHONG_WIN)
 
 
@@ -369,10 +372,9 @@ def glRectf(x1, y1, x2, y2):
     if _rec.active:
         return ctx.set_error(GL_INVALID_OPERATION, "glRect", (x1, y1, x2, y2))
     glBegin(9)  # GL_POLYGON
-    _vext((x1, y1, 0.0, 1.0))
-    _vext((x2, y1, 0.0, 1.0))
-    _vext((x2, y2, 0.0, 1.0))
-    _vext((x1, y2, 0.0, 1.0))
+    n = _normal[0]
+    _vext((x1, y1, 0.0, 1.0) + n + (x2, y1, 0.0, 1.0) + n + (x2, y2, 0.0, 1.0) + n
+          + (x1, y2, 0.0, 1.0) + n)
     glEnd()
 
 

@@ -43,7 +43,7 @@ def new_list(ctx, name: int, mode: int) -> None:
     ctx.compiling = DL.ListBuilder(int(name), int(mode))
     RECORDER.reset()
     RECORDER.open = True
-    RECORDER.base_normal, RECORDER.base_color, RECORDER.base_tex = DL.NAN3, DL.NAN4, DL.NAN4
+    RECORDER.normal[0], RECORDER.base_color, RECORDER.base_tex = DL.NAN3, DL.NAN4, DL.NAN4
 
 
 def end_list(ctx) -> None:

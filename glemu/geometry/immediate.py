@@ -1,17 +1,20 @@
 """Immediate mode (GL 2.1 specification, section 2.6): glBegin / glEnd recorded into arrays.
 
-glVertex appends four floats to a flat list; glNormal, glColor, glTexCoord, glEdgeFlag and
-glMaterial inside a block record *events* (the vertex count at that moment and the value - for
-normals, colours and texture coordinates both in one list extend), so a vertex costs one list
-extend however many attributes are current.  When the batch is flushed (a
-state change, a query, a frame's end), the events are expanded per vertex with numpy: vertex i
-gets the value of the last event at or before it, or the value current when the batch began.
+glVertex appends seven floats to a flat list: its position (x, y, z, w) and the current normal,
+which glNormal keeps in a one-element cell while a batch is open (lit programs call glNormal
+once per vertex, so it is cheapest stored with the vertex).  glColor, glTexCoord, glEdgeFlag
+and glMaterial inside a block record *events* (the float count of the vertex list at that
+moment and the value, in one list extend).  When the batch is flushed (a state change, a query,
+a frame's end), the vertex list becomes the position and normal columns in one conversion and
+the events are expanded per vertex with numpy: vertex i gets the value of the last event at or
+before it, or the value current when the batch began.
 
 Consecutive blocks drawn under the same state share one batch and one upload; blocks of
 GL_POINTS, GL_LINES, GL_TRIANGLES and GL_QUADS that follow each other even share one run.
 """
 from __future__ import annotations
 
+import struct
 from typing import Sequence
 
 import numpy as np
@@ -22,42 +25,57 @@ from glemu.geometry.vertices import COL, MATERIAL_STRIDE, NRM, POS, STRIDE, TEX
 _MATERIAL_OFFSETS = {"ambient": 0, "diffuse": 4, "specular": 8, "emission": 12, "shininess": 16}
 
 
-_STEP4: list[int] = []  # 0, 4, 8 ...: the event positions of "one event before each vertex"
+def _floats(values: list, dtype=np.float32) -> np.ndarray:
+    """A list of Python numbers as a float32 (or float64) array.  struct packs a long list two
+    to three times faster than numpy.fromiter converts it; values beyond float32's range (which
+    struct refuses) become +-inf, as a GLfloat conversion makes them."""
+    code = "f" if dtype == np.float32 else "d"
+    try:
+        return np.frombuffer(struct.pack(f"{len(values)}{code}", *values), dtype)
+    except OverflowError:
+        return np.fromiter(values, dtype, len(values))
+
+
+#: Floats glVertex records per vertex: x, y, z, w, then the current normal (NRM's columns).
+REC_STRIDE = NRM.stop  # 7
+
+_STEPS: list[int] = []  # 0, 7, 14 ...: the event positions of "one event before each vertex"
 
 
 def _one_per_vertex(events: list, n: int, k: int) -> bool:
     """Whether the flat ``events`` (``k`` floats each, the position first) are exactly one just
-    before each of the ``n`` vertices (positions 0, 4, 8 ...): the glNormal + glVertex
+    before each of the ``n`` vertices (positions 0, 7, 14 ...): the glColor + glVertex
     pattern.  List slicing and comparison, in C."""
-    if len(events) != n * k or events[-k] != 4 * (n - 1):
+    if len(events) != n * k or events[-k] != REC_STRIDE * (n - 1):
         return False
-    if len(_STEP4) < n:
-        _STEP4[:] = range(0, 8 * n, 4)
-    return events[0::k] == _STEP4[:n]
+    if len(_STEPS) < n:
+        _STEPS[:] = range(0, 2 * REC_STRIDE * n, REC_STRIDE)
+    return events[0::k] == _STEPS[:n]
 
 
 def _expand_into(out: np.ndarray, n: int, base: Sequence[float], events: list,
                  width: int) -> None:
     """Per-vertex values from events, written to ``out`` (n, width): vertex i gets the value of
     the last event at or before it, or ``base`` (current when the batch began) before the
-    first.  ``events`` is flat: per event the float count at event time (4 per vertex), then
-    the ``width`` values."""
+    first.  ``events`` is flat: per event the float count at event time (REC_STRIDE per
+    vertex), then the ``width`` values."""
     if not events:
         out[:] = base
         return
-    ev = np.fromiter(events, np.float64, len(events)).reshape(-1, width + 1)
+    ev = _floats(events, np.float64).reshape(-1, width + 1)
     if _one_per_vertex(events, n, width + 1):
-        out[:] = ev[:, 1:]  # one event just before each vertex: glNormal + glVertex
+        out[:] = ev[:, 1:]  # one event just before each vertex: glColor + glVertex
         return
     out[:] = _expand(n, base, ev[:, 0], ev[:, 1:], width)
 
 
 def _expand(n: int, base: Sequence[float], idx, vals, width: int) -> np.ndarray:
     """The general case of :func:`_expand_into`, as a new (n, width) array: ``idx`` the event
-    times (float counts, 4 per vertex), ``vals`` their values (flat or (events, width))."""
+    times (float counts, REC_STRIDE per vertex), ``vals`` their values (flat or (events,
+    width))."""
     if not len(idx):
         return np.asarray(base, dtype=np.float32)
-    at = np.asarray(idx, dtype=np.int64) // 4
+    at = np.asarray(idx, dtype=np.int64) // REC_STRIDE
     values = np.asarray(vals, dtype=np.float32).reshape(-1, width)  # float64 -> float32 too
     # Value k applies from vertex at[k] until the next event; the base applies before at[0].
     starts = np.concatenate(([0], at))
@@ -76,7 +94,7 @@ def _split_by_matrix(quad_split, pos: np.ndarray, palette, first: int, count: in
     for a, b in zip(bounds, bounds[1:]):
         part = quad_split(pos[a:b], matrices[int(idx[a])])
         if part is None:
-            part = np.zeros((b - a) // 4, dtype=bool)
+            part = np.zeros((b - a) // 4, dtype=bool)  # one per quad
         else:
             any_split = True
         parts.append(part)
@@ -90,9 +108,10 @@ class ImmediateRecorder:
         self.active = False  # inside glBegin/glEnd
         self.open = False  # a batch is pending (since its first glBegin)
         self.mode = 0
-        self.verts: list[float] = []
+        self.verts: list[float] = []  # REC_STRIDE floats per vertex
+        #: the current normal while a batch is open (glNormal sets it, glVertex copies it)
+        self.normal: list[tuple] = [(0.0, 0.0, 1.0)]
         # attribute events, flat: the float count of ``verts`` then the values, per event
-        self.normal_ev: list[float] = []
         self.color_ev: list[float] = []
         self.tex_ev: list[float] = []
         self.edge_idx: list[int] = []
@@ -103,34 +122,34 @@ class ImmediateRecorder:
         self.mv_events: list[list] = []
         self.runs: list[list[int]] = []  # [mode, first vertex, count]
         self._start = 0
-        self.base_normal: tuple = (0.0, 0.0, 1.0)
         self.base_color: tuple = (1.0, 1.0, 1.0, 1.0)
         self.base_tex: tuple = (0.0, 0.0, 0.0, 1.0)
         self.base_edge = True
         #: every list reset() empties (the same objects for the recorder's life: glemu.GL
         #: binds their methods once)
-        self._lists = (self.verts, self.normal_ev, self.color_ev, self.tex_ev, self.edge_idx,
+        self._lists = (self.verts, self.color_ev, self.tex_ev, self.edge_idx,
                        self.edge_val, self.material_events, self.mv_events, self.runs)
 
     # -- block structure -------------------------------------------------------------------
     def begin(self, mode: int, normal, color, tex, edge: bool) -> None:
         if not self.open:
             self.open = True
-            self.base_normal, self.base_color, self.base_tex = normal, color, tex
+            self.normal[0] = normal
+            self.base_color, self.base_tex = color, tex
             self.base_edge = edge
         self.active = True
         self.mode = mode
-        self._start = len(self.verts) // 4
+        self._start = len(self.verts) // REC_STRIDE
 
     def end(self) -> None:
         self.active = False
         start = self._start
-        count = len(self.verts) // 4 - start
+        count = len(self.verts) // REC_STRIDE - start
         mode = self.mode
         k = P.MERGEABLE.get(mode)
         if k is not None:
             count -= count % k  # drop an incomplete primitive now, so runs can be merged
-            del self.verts[(start + count) * 4:]
+            del self.verts[(start + count) * REC_STRIDE:]
             if self.runs:
                 last = self.runs[-1]
                 if last[0] == mode and last[1] + last[2] == start:
@@ -155,7 +174,7 @@ class ImmediateRecorder:
 
     # -- current values as the last events left them -----------------------------------------
     def last_normal(self):
-        return tuple(self.normal_ev[-3:]) if self.normal_ev else self.base_normal
+        return self.normal[0]
 
     def last_color(self):
         return tuple(self.color_ev[-4:]) if self.color_ev else self.base_color
@@ -167,7 +186,7 @@ class ImmediateRecorder:
         return bool(self.edge_val[-1]) if self.edge_idx else self.base_edge
 
     # -- flush ------------------------------------------------------------------------------
-    def take(self, front_material, back_material, quad_split=None):
+    def take(self, front_material, back_material, quad_split=None, fill_normal=None):
         """Build the batch's arrays and reset.  Returns (vertices, materials or None, segments,
         material events, palette or None): segments is a list of (base mode, indices, polygon
         edge flags or None); the material events are for the caller to apply to the material
@@ -177,12 +196,15 @@ class ImmediateRecorder:
         ``quad_split(positions[, modelview])``, if given, is asked for each GL_QUADS run which
         of its quads to split along the v0-v2 diagonal (see primitives.quad_indices); None:
         none.  With a palette it is asked per part of the run under one modelview (Mesa drew
-        each such part as a draw of its own), with that matrix."""
-        n = len(self.verts) // 4
+        each such part as a draw of its own), with that matrix.  ``fill_normal``: the value
+        of normals recorded as NaN (inherited, while compiling a list) when it is executed."""
+        n = len(self.verts) // REC_STRIDE
         vertices = np.empty((n, STRIDE), dtype=np.float32)
         if n:
-            vertices[:, POS] = np.fromiter(self.verts, np.float32, 4 * n).reshape(n, 4)
-            _expand_into(vertices[:, NRM], n, self.base_normal, self.normal_ev, 3)
+            vertices[:, :REC_STRIDE] = _floats(self.verts).reshape(n, REC_STRIDE)
+            if fill_normal is not None:
+                nrm = vertices[:, NRM]
+                nrm[np.isnan(nrm[:, 0])] = fill_normal
             if self.color_ev or self.tex_ev:
                 _expand_into(vertices[:, COL], n, self.base_color, self.color_ev, 4)
                 _expand_into(vertices[:, TEX], n, self.base_tex, self.tex_ev, 4)
@@ -215,7 +237,7 @@ class ImmediateRecorder:
 
     def _palette(self, n: int):
         """(per-vertex palette index (n,) float32, matrices) from the modelview events."""
-        ats = [at // 4 for at, _m in self.mv_events]
+        ats = [at // REC_STRIDE for at, _m in self.mv_events]
         matrices = [m for _at, m in self.mv_events]
         counts = np.diff(np.array(ats + [n], dtype=np.int64))
         index = np.repeat(np.arange(len(ats), dtype=np.float32), counts)
@@ -233,7 +255,7 @@ class ImmediateRecorder:
             cur[o + 16] = m.shininess
         pos = 0
         for at, faces, attr, value in self.material_events:
-            v = at // 4
+            v = at // REC_STRIDE
             if v > pos:
                 out[pos:v] = cur
                 pos = v
@@ -243,7 +265,7 @@ class ImmediateRecorder:
         out[pos:] = cur
         return out
 
-    _LISTS = ("verts", "normal_ev", "color_ev", "tex_ev", "edge_idx", "edge_val",
+    _LISTS = ("verts", "color_ev", "tex_ev", "edge_idx", "edge_val",
               "material_events", "mv_events")
 
     def snapshot(self) -> dict:
@@ -252,15 +274,17 @@ class ImmediateRecorder:
         snap = {name: list(getattr(self, name)) for name in self._LISTS}
         snap["runs"] = [list(r) for r in self.runs]
         snap["mv_events"] = [list(e) for e in self.mv_events]
-        for name in ("open", "base_normal", "base_color", "base_tex", "base_edge"):
+        for name in ("open", "base_color", "base_tex", "base_edge"):
             snap[name] = getattr(self, name)
+        snap["normal"] = self.normal[0]
         return snap
 
     def restore(self, snap: dict) -> None:
         for name in self._LISTS + ("runs",):
             getattr(self, name)[:] = snap[name]
-        for name in ("open", "base_normal", "base_color", "base_tex", "base_edge"):
+        for name in ("open", "base_color", "base_tex", "base_edge"):
             setattr(self, name, snap[name])
+        self.normal[0] = snap["normal"]
 
     def reset(self) -> None:
         self.open = False
