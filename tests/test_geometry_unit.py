@@ -410,3 +410,17 @@ def test_recorded_floats_convert_as_glfloat():
         expected = np.array(values, dtype=np.float64).astype(np.float32)
     assert np.array_equal(out, expected, equal_nan=True)
     assert _floats([16777217.0], np.float64).tolist() == [16777217.0]
+
+
+def test_recorded_floats_in_chunks():
+    """Long lists are packed chunk by chunk: every element lands where it belongs, also in a
+    last partial chunk, and an out-of-range value in any chunk still gives inf."""
+    from glemu.geometry import immediate as IM
+
+    n = 3 * IM._CHUNK + 17
+    values = [i * 0.5 for i in range(n)]
+    assert np.array_equal(IM._floats(values), np.arange(n, dtype=np.float32) * 0.5)
+    assert np.array_equal(IM._floats(values, np.float64), np.arange(n) * 0.5)
+    values[2 * IM._CHUNK + 3] = 1e39
+    out = IM._floats(values)
+    assert np.isinf(out[2 * IM._CHUNK + 3]) and out[-1] == (n - 1) * 0.5

@@ -25,15 +25,32 @@ from glemu.geometry.vertices import COL, MATERIAL_STRIDE, NRM, POS, STRIDE, TEX
 _MATERIAL_OFFSETS = {"ambient": 0, "diffuse": 4, "specular": 8, "emission": 12, "shininess": 16}
 
 
+_CHUNK = 4096
+_CHUNK_PACK = {"f": struct.Struct(f"{_CHUNK}f").pack_into, "d": struct.Struct(f"{_CHUNK}d").pack_into}
+
+
 def _floats(values: list, dtype=np.float32) -> np.ndarray:
     """A list of Python numbers as a float32 (or float64) array.  struct packs a long list two
-    to three times faster than numpy.fromiter converts it; values beyond float32's range (which
-    struct refuses) become +-inf, as a GLfloat conversion makes them."""
+    to three times faster than numpy.fromiter converts it (in chunks, whose argument tuples
+    stay small enough to reuse memory); values beyond float32's range (which struct refuses)
+    become +-inf, as a GLfloat conversion makes them."""
     code = "f" if dtype == np.float32 else "d"
+    n = len(values)
     try:
-        return np.frombuffer(struct.pack(f"{len(values)}{code}", *values), dtype)
+        if n <= _CHUNK:
+            return np.frombuffer(struct.pack(f"{n}{code}", *values), dtype)
+        out = np.empty(n, dtype)
+        buf = memoryview(out).cast("B")
+        size = out.itemsize
+        pack = _CHUNK_PACK[code]
+        full = n - n % _CHUNK
+        for i in range(0, full, _CHUNK):
+            pack(buf, size * i, *values[i:i + _CHUNK])
+        if full < n:
+            struct.pack_into(f"{n - full}{code}", buf, size * full, *values[full:])
+        return out
     except OverflowError:
-        return np.fromiter(values, dtype, len(values))
+        return np.fromiter(values, dtype, n)
 
 
 #: Floats glVertex records per vertex: x, y, z, w, then the current normal (NRM's columns).
