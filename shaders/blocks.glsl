@@ -19,6 +19,13 @@ struct Material {
     vec4 shininess;     // x
 };
 
+// Material x light, of one light and face (LIGHT_PRODUCTS variants; uniforms.light_products_bytes).
+struct LightProducts {
+    vec4 ambient;
+    vec4 diffuse;
+    vec4 specular;
+};
+
 layout(std140) uniform Transform {
     mat4 u_modelview;
     mat4 u_projection;
@@ -35,6 +42,8 @@ layout(std140) uniform Lighting {
     vec4 u_model_ambient;
     Light u_light[8];       // the enabled lights, in GL_LIGHTi order, packed from slot 0
     Material u_material[2]; // front, back
+    LightProducts u_light_product[16];  // [2 * light slot + face]
+    vec4 u_scene_color[2];  // per face: emission + material ambient * model ambient
 };
 
 layout(std140) uniform Fragment {

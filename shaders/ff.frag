@@ -201,7 +201,11 @@ void main() {
 #else
     Material m = glemu_apply_color_material(glemu_fragment_material(false), false, v_in.front);
 #endif
-    glemu_lighting(v_in.eye_pos, N, m, primary, secondary);
+#ifdef TWO_SIDE
+    glemu_lighting(v_in.eye_pos, N, front ? 0 : 1, m, primary, secondary);
+#else
+    glemu_lighting(v_in.eye_pos, N, 0, m, primary, secondary);
+#endif
 #else
 #ifdef TWO_SIDE
     primary = front ? v_in.front : v_in.back;

@@ -159,10 +159,10 @@ void main() {
 #endif
 #else
     Material mf = glemu_apply_color_material(glemu_vertex_material(0), false, in_color);
-    glemu_lighting(P, N, mf, v_out.front, v_out.front2);
+    glemu_lighting(P, N, 0, mf, v_out.front, v_out.front2);
 #ifdef TWO_SIDE
     Material mb = glemu_apply_color_material(glemu_vertex_material(1), true, in_color);
-    glemu_lighting(P, -N, mb, v_out.back, v_out.back2);
+    glemu_lighting(P, -N, 1, mb, v_out.back, v_out.back2);
 #else
     v_out.back = v_out.front;
     v_out.back2 = v_out.front2;

@@ -388,3 +388,40 @@ def test_display_list_stores_shared_vertices_once(diff, variant):
     stored: list[int] = []
     diff.compare(scene).assert_close(max_pixels=0, min_drawn=2000)
     assert stored and stored[0] < 6 * 6 * 6 * 0.75  # 216 compiled vertices, shared
+
+
+def test_light_products_follow_material_and_light_changes(diff):
+    """With a uniform material the lighting reads material x light products computed on the
+    CPU (uniforms.light_products_bytes, as Mesa's ffvertex_prog has them): they must follow a
+    material-only change (the partial Lighting-block write), a light colour change, the light
+    model ambient and two-sided lighting's back material, frame for frame as Mesa."""
+    def scene(gl):
+        _lit(gl)
+        gl.glEnable(gl.GL_LIGHT1)
+        gl.glLightfv(gl.GL_LIGHT1, gl.GL_POSITION, (-0.5, 0.2, 1.0, 1.0))
+        gl.glLightfv(gl.GL_LIGHT1, gl.GL_DIFFUSE, (0.2, 0.5, 0.9, 1.0))
+        gl.glLightfv(gl.GL_LIGHT1, gl.GL_AMBIENT, (0.1, 0.05, 0.0, 1.0))
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+        gl.glMaterialfv(gl.GL_BACK, gl.GL_DIFFUSE, (0.9, 0.8, 0.1, 1.0))
+        steps = [
+            lambda: None,
+            lambda: gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT, (0.6, 0.1, 0.1, 1.0)),
+            lambda: gl.glMaterialfv(gl.GL_FRONT, gl.GL_EMISSION, (0.0, 0.15, 0.1, 1.0)),
+            lambda: gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPECULAR, (0.2, 0.9, 0.3, 1.0)),
+            lambda: gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0.4, 0.3, 0.1, 1.0)),
+            lambda: gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, (0.3, 0.3, 0.8, 1.0)),
+        ]
+        for i, step in enumerate(steps):
+            step()
+            x = -0.95 + 0.32 * i
+            gl.glBegin(gl.GL_TRIANGLES)
+            for k, (dx, dy) in enumerate(((0.0, -0.9), (0.3, -0.9), (0.15, 0.9))):
+                if i % 2 and k == 0:  # every other triangle wound clockwise: its back
+                    dx, dy = 0.3, 0.9
+                gl.glNormal3f(*_normal(i % 3, k))
+                gl.glVertex2f(x + dx, dy)
+            gl.glEnd()
+
+    diff.compare(scene).assert_close(max_pixels=0, min_drawn=800)
+    keys = list(diff.glemu.renderer.programs._programs)
+    assert any(k.lighting and "LIGHT_PRODUCTS" in k.defines() for k in keys)

@@ -152,6 +152,7 @@ class Renderer:
                 separate_specular=lt.separate_specular,
                 mirror_specular=lt.mirror_specular,
                 color_material=tuple(lt.color_material_targets()) if lt.color_material else (),
+                light_products=not (per_vertex_material or lt.color_material),
                 normalize=st.transform.normalize,
                 rescale_normal=st.transform.rescale_normal and not st.transform.normalize,
                 shade=shade,
@@ -204,7 +205,7 @@ class Renderer:
             if done is None or done[0] != lt.serial:
                 self._ubo[1].write(uniforms.lighting_block(st))
                 self.uniform_uploads += 1
-            elif done[1] != lt.material_serial:  # only the materials changed
+            elif done[1] != lt.material_serial:  # only the materials (and their products)
                 self._ubo[1].write(uniforms.materials_bytes(st), offset=uniforms.MATERIALS_OFFSET)
                 self.uniform_uploads += 1
             self._uploaded[1] = (lt.serial, lt.material_serial)

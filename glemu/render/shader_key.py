@@ -44,6 +44,9 @@ class ShaderKey:
     rescale_normal: bool = False
     shade: int = SMOOTH
     per_vertex_material: bool = False
+    #: the material is uniform (no GL_COLOR_MATERIAL, no per-vertex material): lighting reads
+    #: the precomputed material x light products (shaders/lighting.glsl, LIGHT_PRODUCTS).
+    light_products: bool = False
     #: (TEX_ENV code, TEX_FORMAT code, TEX_CLAMP code) when 2D texturing is on, else None.
     texture: tuple[int, int, int] | None = None
     #: TEXGEN_S..Q codes (glemu.commands.texgen.MODE_CODES, 0: off) while texturing.
@@ -88,6 +91,8 @@ class ShaderKey:
                 d[f"CM_{'BACK' if face else 'FRONT'}_{_CM_NAMES[attr]}"] = "1"
             if self.per_vertex_material:
                 d["PER_VERTEX_MATERIAL"] = "1"
+            if self.light_products:
+                d["LIGHT_PRODUCTS"] = "1"
         if self.normalize:
             d["NORMALIZE"] = "1"
         if self.rescale_normal:

@@ -8,6 +8,8 @@ from __future__ import annotations
 import math
 import struct
 
+import numpy as np
+
 from glemu._glm import glm
 
 from glemu.state import GLState
@@ -18,7 +20,7 @@ _F4 = struct.Struct("4f")
 _LIGHT = struct.Struct("28f")
 _MATERIAL = struct.Struct("20f")
 TRANSFORM_SIZE = 4 * 64 + 8 * 16 + 2 * 16 + 8 * 16
-LIGHTING_SIZE = 16 + 8 * 112 + 2 * 80
+LIGHTING_SIZE = 16 + 8 * 112 + 2 * 80 + 16 * 48 + 2 * 16
 FRAGMENT_SIZE = 5 * 16 + 8 * 16 + 16
 _STIPPLE = struct.Struct("32I")
 #: Where ``u_material[2]`` starts in the Lighting block (after the model ambient and 8 lights),
@@ -137,8 +139,28 @@ def lighting_block(state: GLState) -> bytes:
 
 
 def materials_bytes(state: GLState) -> bytes:
-    """The front and back materials: the Lighting block from MATERIALS_OFFSET on."""
-    return b"".join([_material_bytes(m) for m in state.lighting.materials])
+    """The Lighting block from MATERIALS_OFFSET on: the front and back materials, then what
+    depends on them - the light products and the scene colours (:func:`light_products_bytes`)."""
+    lt = state.lighting
+    return b"".join([_material_bytes(m) for m in lt.materials]) + light_products_bytes(state)
+
+
+def light_products_bytes(state: GLState) -> bytes:
+    """The terms of the lighting equation (GL 2.1 section 2.14.1) that are products of uniform
+    values, computed once here in float32 as Mesa's ffvertex_prog.c has them computed on the
+    CPU (STATE_LIGHTPROD, STATE_LIGHTMODEL_SCENECOLOR): per enabled light (packed as the lights
+    are) and face a_cm * a_cli, d_cm * d_cli, s_cm * s_cli, and per face the scene colour
+    e_cm + a_cm * a_cs.  The LIGHT_PRODUCTS variants (no GL_COLOR_MATERIAL, no per-vertex
+    material) read these instead of multiplying per vertex or fragment."""
+    lt = state.lighting
+    mats = np.array([(m.ambient, m.diffuse, m.specular, m.emission) for m in lt.materials],
+                    dtype=np.float32)                                   # face, attribute, rgba
+    prods = np.zeros((8, 2, 3, 4), dtype=np.float32)                    # light, face, attribute
+    lights = [(L.ambient, L.diffuse, L.specular) for L in lt.lights if L.enabled]
+    if lights:
+        prods[:len(lights)] = np.array(lights, dtype=np.float32)[:, None] * mats[None, :, :3]
+    scene = mats[:, 3] + np.array(lt.model_ambient, dtype=np.float32) * mats[:, 0]
+    return prods.tobytes() + scene.tobytes()
 
 
 def fragment_block(state: GLState, poly_front: int = 0, poly_back: int = 0) -> bytes:
