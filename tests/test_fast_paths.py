@@ -425,3 +425,37 @@ def test_light_products_follow_material_and_light_changes(diff):
     diff.compare(scene).assert_close(max_pixels=0, min_drawn=800)
     keys = list(diff.glemu.renderer.programs._programs)
     assert any(k.lighting and "LIGHT_PRODUCTS" in k.defines() for k in keys)
+
+
+def test_transform_block_parts_follow_every_change():
+    """The Transform block's cached parts (everything but the modelview) are rebuilt by each
+    change they depend on: after each step the block equals one packed from scratch."""
+    import glemu
+    import glemu.GL as gl
+    from glemu.render import uniforms as U
+
+    ctx = glemu.Context(16, 16)
+    try:
+        steps = [
+            lambda: None,
+            lambda: gl.glTranslatef(0.5, 0.0, 0.0),
+            lambda: (gl.glMatrixMode(gl.GL_PROJECTION), gl.glOrtho(-2, 2, -1, 1, -1, 1),
+                     gl.glMatrixMode(gl.GL_MODELVIEW)),
+            lambda: (gl.glMatrixMode(gl.GL_TEXTURE), gl.glScalef(2.0, 1.0, 1.0),
+                     gl.glMatrixMode(gl.GL_MODELVIEW)),
+            lambda: gl.glViewport(1, 2, 8, 9),
+            lambda: gl.glTexGenfv(gl.GL_S, gl.GL_EYE_PLANE, (0.0, 1.0, 0.0, 0.5)),
+            lambda: gl.glTexGenfv(gl.GL_T, gl.GL_OBJECT_PLANE, (1.0, 0.0, 1.0, 0.0)),
+            lambda: gl.glClipPlane(gl.GL_CLIP_PLANE2, (1.0, 0.0, 0.0, 0.25)),
+            lambda: (gl.glEnable(gl.GL_RESCALE_NORMAL), gl.glScalef(3.0, 3.0, 3.0)),
+            lambda: gl.glPointSize(4.0),
+            lambda: gl.glPushAttrib(gl.GL_VIEWPORT_BIT | gl.GL_TRANSFORM_BIT),
+            lambda: (gl.glViewport(0, 0, 3, 3), gl.glPopAttrib()),
+        ]
+        for step in steps:
+            step()
+            cached = U.transform_block(ctx.state)
+            U._parts_cache[:] = [None, None, None, None]
+            assert cached == U.transform_block(ctx.state)
+    finally:
+        ctx.release()

@@ -79,20 +79,40 @@ def palette_entry(mv: glm.mat4) -> bytes:
 
 
 def transform_block(state: GLState) -> bytes:
+    """The Transform block.  What does not depend on the modelview (projection, texture matrix,
+    clip planes, viewport, texgen planes) is packed once per change of those, so a matrix
+    change between two draws packs only the modelview, its normal matrix and the misc row."""
     t = state.transform
     mv = t.modelview.top
     nm = glm.mat4(normal_matrix(mv))
-    rescale = rescale_factor(mv)
-    planes = _plane_bytes(t)
+    # The factor is read only by GL_RESCALE_NORMAL variants (shader_key.rescale_normal).
+    rescale = rescale_factor(mv) if t.rescale_normal else 1.0
     misc = _F4.pack(rescale, aliased_point_size(state.point.size),
                     smooth_point_size(state.point.size), 0.0)
+    projection, tail = _transform_parts(state)
+    # glm's to_bytes() is column-major, as GL wants (bytes(m) would be row-major).
+    return b"".join((mv.to_bytes(), projection, nm.to_bytes(), tail[0], misc, tail[1]))
+
+
+_parts_cache: list = [None, None, None, None]  # transform state, texture unit, key, parts
+
+
+def _transform_parts(state: GLState):
+    """(projection bytes, (texture matrix + clip planes, viewport + texgen planes)) of the
+    Transform block, rebuilt when one of them changed."""
+    t = state.transform
     unit = state.texture.units[0]
+    key = (t.projection.serial, t.texture.serial, t.clip_serial, t.viewport, unit.gen_serial)
+    c = _parts_cache
+    if c[0] is t and c[1] is unit and c[2] == key:
+        return c[3]
     texgen = b"".join(_F4.pack(*p) for p in (*unit.object_planes, *unit.eye_planes))
     vx, vy, vw, vh = t.viewport
     viewport = _F4.pack(vx + vw / 2.0, vy + vh / 2.0, vw / 2.0, vh / 2.0)
-    # glm's to_bytes() is column-major, as GL wants (bytes(m) would be row-major).
-    return b"".join((mv.to_bytes(), t.projection.top.to_bytes(), nm.to_bytes(),
-                     t.texture.top.to_bytes(), planes, misc, viewport, texgen))
+    parts = (t.projection.top.to_bytes(),
+             (t.texture.top.to_bytes() + _plane_bytes(t), viewport + texgen))
+    c[:] = [t, unit, key, parts]
+    return parts
 
 
 _planes_cache: list = [None, None, b""]  # transform state, its clip serial, the bytes
