@@ -34,9 +34,10 @@ GL_NO_ERROR = 0
 GL_INVALID_OPERATION = 0x0502
 GL_MODELVIEW = 0x1700
 GL_FILL = 0x1B02
-#: A modelview command between the blocks of a pending batch of at most this many vertices
-#: joins the batch (:meth:`Context.run_in_batch`); larger batches are drawn first.
-PALETTE_BATCH_MAX_VERTICES = 4096
+#: A modelview command (:meth:`Context.run_in_batch`) or compiled geometry
+#: (:meth:`Context.join_geometry`) joins a pending batch of at most this many vertices; larger
+#: batches are drawn first.
+PALETTE_BATCH_MAX_VERTICES = 16384
 
 #: The one immediate-mode recorder: glVertex & co. append to it, the current context drains it.
 RECORDER = ImmediateRecorder()
@@ -223,6 +224,17 @@ class Context:
             if not self.compiling.executes:
                 return None
         return self.run(name, fn, *args)
+
+    def call_list(self, name: str, fn: Callable, *args: Any) -> Any:
+        """:meth:`call` for glCallList / glCallLists: executing, the pending batch is not drawn
+        first - each item of the list draws it when it must (a command, a material change) or
+        joins it (small geometry, :meth:`join_geometry`)."""
+        if RECORDER.active or self.compiling is not None:
+            return self.call(name, fn, *args)
+        try:
+            return fn(self, *args)
+        except GLErrorCode as e:
+            return self.set_error(e.code, name, args, e.detail)
 
     def run(self, name: str, fn: Callable, *args: Any) -> Any:
         """Execute ``fn(ctx, *args)`` now (the pending batch drawn first), never compiling it:
@@ -426,21 +438,73 @@ class Context:
                     # the glCallList itself belongs in that list
                     self.run(fname, fn, *args)
                 elif kind == "geometry":
-                    self.flush()
-                    self._draw_geometry_item(payload)
+                    if not self.join_geometry(payload):
+                        self.flush()
+                        self._draw_geometry_item(payload)
                 elif kind == "materials":
+                    self.flush()  # what is pending was specified under the materials before
                     self._apply_material_events(payload)
                 elif kind == "current":
-                    cur = self.state.current
-                    if "normal" in payload:
-                        cur.normal = payload["normal"]
-                    if "texcoord" in payload:
-                        cur.texcoord = payload["texcoord"]
-                    if "color" in payload:
-                        cur.color = payload["color"]
-                        self.color_changed()
+                    self.set_current(**payload)
         finally:
             self.list_depth -= 1
+
+    def set_current(self, normal=None, color=None, texcoord=None) -> None:
+        """Make values current as glNormal / glColor / glTexCoord would (section 2.7): into the
+        pending batch while one is open (its later vertices use them, and the flush makes the
+        last ones current), else into the state."""
+        rec = RECORDER
+        if rec.open:
+            at = len(rec.verts)
+            if normal is not None:
+                rec.normal[0] = tuple(normal)
+            if color is not None:
+                rec.color_ev.extend((at, *color))
+            if texcoord is not None:
+                rec.tex_ev.extend((at, *texcoord))
+            return
+        cur = self.state.current
+        if normal is not None:
+            cur.normal = tuple(normal)
+        if texcoord is not None:
+            cur.texcoord = tuple(texcoord)
+        if color is not None:
+            cur.color = tuple(color)
+            self.color_changed()
+
+    def join_geometry(self, item: DL.GeometryItem) -> bool:
+        """Add a small compiled geometry item (a display list's, a GLU quadric's, a GLUT shape's)
+        to the pending immediate-mode batch instead of drawing it alone: objects each drawn by
+        glCallList or glutSolidCube under their own glPushMatrix / glTranslate / glPopMatrix
+        become one draw, with the modelview palette (:meth:`matrix_joins_batch`).  Returns
+        False, drawing nothing, where it cannot (the conditions of matrix_joins_batch except
+        the matrix mode, per-vertex materials in the item, more than DL.JOIN_MAX_VERTICES
+        vertices in it, or the batch already over PALETTE_BATCH_MAX_VERTICES)."""
+        rec = RECORDER
+        if rec.active or self.compiling is not None or self.renderer.capture is not None:
+            return False
+        st = self.state
+        if (st.line.stipple or st.polygon.mode_front != GL_FILL
+                or st.polygon.mode_back != GL_FILL):
+            return False
+        if (len(rec.verts) > REC_STRIDE * PALETTE_BATCH_MAX_VERTICES
+                or len(rec.mv_events) + 2 > self.renderer.palette_size):
+            return False
+        joinable = DL.joinable_geometry(item)
+        if joinable is None:
+            return False
+        if not rec.open:
+            cur = st.current
+            rec.open_batch(cur.normal, cur.color, cur.texcoord, cur.edge_flag)
+        stack = st.transform.modelview
+        if not rec.mv_events:
+            rec.mv_events.append([0, stack.top])
+        # A palette part of its own: Mesa draws a list apart from the vertices around it, which
+        # decides how it splits the quads of those (ImmediateRecorder.take).
+        rec.modelview_changed(stack.top)
+        rec.append_compiled(joinable)
+        rec.modelview_changed(stack.top)
+        return True
 
     def _draw_geometry_item(self, item: DL.GeometryItem) -> None:
         cur = self.state.current

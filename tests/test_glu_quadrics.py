@@ -318,7 +318,8 @@ def test_many_draws_per_frame_use_one_cache_entry(diff):
     original = source.rewrite_vertices
     source.rewrite_vertices = lambda v: (rewrites.append(1), original(v))
     builds, size = cache.builds, len(cache)
-    stream = diff.glemu.renderer.stream.uploads
+    renderer = diff.glemu.renderer
+    draws = renderer.draw_calls
     try:
         for _ in range(2):
             cmp = Comparison(diff.mesa_frame(scene), diff.glemu_frame(scene))
@@ -327,8 +328,10 @@ def test_many_draws_per_frame_use_one_cache_entry(diff):
     cmp.assert_close(0, min_drawn=400)
     assert cache.builds == builds and len(cache) == size
     assert cache._entries[key] is entry
-    assert diff.glemu.renderer.stream.uploads == stream
     assert rewrites == []
+    # the small spheres join one immediate-mode batch after another (Context.join_geometry):
+    # a handful of draws a frame, not one per sphere
+    assert renderer.draw_calls - draws <= 2 * 10
 
 
 def test_inherited_colour_change_rewrites_vertices_not_geometry(diff):

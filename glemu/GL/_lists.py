@@ -29,7 +29,7 @@ def _not_inside_begin(name):
 
 def glCallList(list):
     _not_inside_begin("glCallList")
-    return _ctx().call("glCallList", LS.call_list, int(list))
+    return _ctx().call_list("glCallList", LS.call_list, int(list))
 
 
 def glCallLists(*args):
@@ -45,9 +45,9 @@ def glCallLists(*args):
             arr = np.asarray(lists)
             n, t = arr.size, 0x1405  # GL_UNSIGNED_INT
             lists = arr.astype(np.uint32)
-        return _ctx().call("glCallLists", LS.call_lists, n, t, lists)
+        return _ctx().call_list("glCallLists", LS.call_lists, n, t, lists)
     n, t, lists = args
-    return _ctx().call("glCallLists", LS.call_lists, int(n), t, lists)
+    return _ctx().call_list("glCallLists", LS.call_lists, int(n), t, lists)
 
 
 def glListBase(base):

@@ -33,6 +33,58 @@ class GeometryItem:
     material_template: np.ndarray | None = None
     material_inherit: np.ndarray | None = None
     filled_with: Any = None
+    #: the item as vertices for the immediate-mode recorder (joinable_geometry), once built
+    joinable: Any = None
+
+
+#: Compiled geometry of at most this many vertices (after expanding its indices) joins a pending
+#: immediate-mode batch instead of being drawn on its own (glemu.context.Context.join_geometry).
+JOIN_MAX_VERTICES = 1024
+
+
+@dataclass
+class JoinableGeometry:
+    """A geometry item expanded into the recorder's layout (immediate.REC_STRIDE floats per
+    vertex: position, normal), with the colours and texture coordinates it sets, the rows that
+    inherit them, and its base-primitive runs (mode, vertex count) in drawing order."""
+
+    count: int
+    rows: np.ndarray  # (count, REC_STRIDE) float32, NaN normals where inherited
+    flat: list  # rows as a flat list of floats (when no normal is inherited)
+    inherits_normal: bool
+    inherits_normal_mask: np.ndarray | None
+    colors: np.ndarray | None  # (count, 4), None when every vertex inherits the colour
+    color_mask: np.ndarray | None  # rows that inherit it, None when none does
+    texcoords: np.ndarray | None
+    tex_mask: np.ndarray | None
+    runs: list
+
+
+def joinable_geometry(item: GeometryItem) -> JoinableGeometry | None:
+    """``item`` as recorder vertices, or None when it cannot join a batch (per-vertex materials,
+    more than JOIN_MAX_VERTICES vertices)."""
+    if item.joinable is not None:
+        return item.joinable or None
+    j = None
+    total = sum(count for _b, _f, count, _e in item.segments)
+    if item.material_template is None and 0 < total <= JOIN_MAX_VERTICES:
+        idx = np.concatenate([item.source.indices[f:f + c] for _b, f, c, _e in item.segments])
+        v = item.template[np.asarray(idx, dtype=np.int64)]
+        rows = np.ascontiguousarray(v[:, :NRM.stop], dtype=np.float32)
+        nan_n = np.isnan(rows[:, 4])
+        extra = []
+        for sl in (COL, TEX):
+            vals = v[:, sl]
+            nan = np.isnan(vals[:, 0])
+            if nan.all():
+                extra += [None, None]
+            else:
+                extra += [vals.astype(np.float64), nan if nan.any() else None]
+        j = JoinableGeometry(total, rows, [] if nan_n.any() else rows.ravel().tolist(),
+                             bool(nan_n.any()), nan_n if nan_n.any() else None, *extra,
+                             [(b, c) for b, _f, c, _e in item.segments])
+    item.joinable = j if j is not None else False
+    return j
 
 
 @dataclass

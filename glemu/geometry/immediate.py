@@ -167,13 +167,61 @@ class ImmediateRecorder:
         if k is not None:
             count -= count % k  # drop an incomplete primitive now, so runs can be merged
             del self.verts[(start + count) * REC_STRIDE:]
-            if self.runs:
-                last = self.runs[-1]
-                if last[0] == mode and last[1] + last[2] == start:
-                    last[2] += count
-                    return
+        self._add_run(mode, start, count)
+
+    def _add_run(self, mode: int, start: int, count: int) -> None:
+        if P.MERGEABLE.get(mode) is not None and self.runs:
+            last = self.runs[-1]
+            if last[0] == mode and last[1] + last[2] == start:
+                last[2] += count
+                return
         if count:
             self.runs.append([mode, start, count])
+
+    def open_batch(self, normal, color, tex, edge: bool) -> None:
+        """Open a batch without a glBegin (compiled geometry joining it, see
+        :meth:`append_compiled`), with the values current now."""
+        if not self.open:
+            self.open = True
+            self.normal[0] = normal
+            self.base_color, self.base_tex = color, tex
+            self.base_edge = edge
+
+    def append_compiled(self, compiled) -> None:
+        """Add a display list's (or a GLU / GLUT shape's) geometry to the pending batch, as if
+        its vertices had been specified here (display_lists.JoinableGeometry): positions and
+        normals (inherited ones from the current normal), colour and texture coordinate events
+        where the list set them (inherited ones from the current values, which stay current
+        afterwards), base-primitive runs."""
+        at = len(self.verts)
+        n = compiled.count
+        rows = compiled.rows
+        if compiled.inherits_normal:
+            rows = rows.copy()
+            rows[compiled.inherits_normal_mask, 4:7] = self.normal[0]
+            self.verts.extend(rows.ravel().tolist())
+        else:
+            self.verts.extend(compiled.flat)
+        for values, mask, events, last in ((compiled.colors, compiled.color_mask, self.color_ev,
+                                            self.last_color),
+                                           (compiled.texcoords, compiled.tex_mask, self.tex_ev,
+                                            self.last_tex)):
+            if values is None:
+                continue
+            before = last()
+            ev = np.empty((n, 5), dtype=np.float64)
+            ev[:, 0] = np.arange(at, at + REC_STRIDE * n, REC_STRIDE)
+            ev[:, 1:] = values
+            if mask is not None:
+                ev[mask, 1:] = before
+            events.extend(ev.ravel().tolist())
+            # the geometry's own values do not stay current (a list leaves what its "current"
+            # item says; arrays leave the current values as they were, section 2.8)
+            events.extend((at + REC_STRIDE * n, *before))
+        start = at // REC_STRIDE
+        for mode, count in compiled.runs:
+            self._add_run(mode, start, count)
+            start += count
 
     def modelview_changed(self, matrix) -> None:
         """A modelview command joined the batch (Context.run_in_batch): the vertices from now

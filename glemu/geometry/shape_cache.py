@@ -197,10 +197,10 @@ def draw(name: str, key: Hashable, generate: Callable[[], list[Primitive]],
             ctx.compiling.items.append(("current", dict(after)))
         if not ctx.compiling.executes:
             return entry
-    if RECORDER.open:
-        ctx.flush()
     item = entry.item
-    if item is not None:
+    if item is not None and not ctx.join_geometry(item):
+        if RECORDER.open:
+            ctx.flush()
         if ctx.state.current.edge_flag:
             ctx._draw_geometry_item(item)
         else:
@@ -210,9 +210,5 @@ def draw(name: str, key: Hashable, generate: Callable[[], list[Primitive]],
                 ctx._draw_geometry_item(item)
             finally:
                 item.segments = segments
-    cur = ctx.state.current
-    if "normal" in after:
-        cur.normal = after["normal"]
-    if "texcoord" in after:
-        cur.texcoord = after["texcoord"]
+    ctx.set_current(normal=after.get("normal"), texcoord=after.get("texcoord"))
     return entry
