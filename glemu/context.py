@@ -276,11 +276,13 @@ class Context:
         stack = self.state.transform.modelview
         if not rec.mv_events:
             rec.mv_events.append([0, stack.top])
+        serial = stack.serial
         try:
             fn(self, *args)
         except GLErrorCode as e:
             return self.set_error(e.code, name, args, e.detail)
-        rec.modelview_changed(stack.top)
+        if stack.serial != serial:  # (glPushMatrix leaves the matrix as it was)
+            rec.modelview_changed(stack.top)
         return None
 
     # -- immediate mode ----------------------------------------------------------------------------

@@ -61,14 +61,11 @@ def mult_matrix(ctx, m: glm.mat4) -> None:
 
 
 def translate(ctx, x: float, y: float, z: float) -> None:
-    m = glm.mat4(1.0)
-    m[3] = glm.vec4(x, y, z, 1.0)
-    mult_matrix(ctx, m)
+    _stack(ctx).translate(x, y, z)
 
 
 def scale(ctx, x: float, y: float, z: float) -> None:
-    mult_matrix(ctx, glm.mat4(glm.vec4(x, 0, 0, 0), glm.vec4(0, y, 0, 0), glm.vec4(0, 0, z, 0),
-                              glm.vec4(0, 0, 0, 1)))
+    _stack(ctx).scale(x, y, z)
 
 
 def rotation_matrix(angle: float, x: float, y: float, z: float) -> glm.mat4:

@@ -69,6 +69,18 @@ class MatrixStack:
         self._stack[-1] = self._stack[-1] * m
         self.serial = next_serial()
 
+    def translate(self, x: float, y: float, z: float) -> None:
+        """C = C · T(x, y, z) (section 2.11.2), computed as Mesa's _math_matrix_translate does:
+        only the last column changes, C[3] = C[0] x + C[1] y + C[2] z + C[3] - the same float
+        operations, in the same order, as the full product."""
+        self._stack[-1] = glm.translate(self._stack[-1], glm.vec3(x, y, z))
+        self.serial = next_serial()
+
+    def scale(self, x: float, y: float, z: float) -> None:
+        """C = C · S(x, y, z): the first three columns scaled (Mesa's _math_matrix_scale)."""
+        self._stack[-1] = glm.scale(self._stack[-1], glm.vec3(x, y, z))
+        self.serial = next_serial()
+
 
 @dataclass
 class TransformState:
