@@ -280,7 +280,9 @@ class Renderer:
         if palette is not None:
             if self.capture is not None:
                 raise AssertionError("a matrix palette batch in selection / feedback mode")
-            self._ubo[3].write(b"".join([uniforms.palette_entry(m) for m in palette[1]]))
+            rescale = self.state.transform.rescale_normal
+            self._ubo[3].write(b"".join([uniforms.palette_entry(m, rescale)
+                                         for m in palette[1]]))
             self.uniform_uploads += 1
         if self.capture is not None:  # glRenderMode(GL_SELECT / GL_FEEDBACK): no drawing
             for base, idx, edges in segments:

@@ -68,14 +68,17 @@ PALETTE_ENTRY_SIZE = 64 + 3 * 16
 #: Entries of the Palette block: 128 x 112 bytes fit GL 3.3's minimum uniform block size
 #: (16 KB), so every driver takes it.
 PALETTE_SIZE = 128
-_NM = struct.Struct("12f")
 
 
-def palette_entry(mv: glm.mat4) -> bytes:
-    nm = normal_matrix(mv)
-    c0, c1, c2 = nm[0], nm[1], nm[2]
-    return mv.to_bytes() + _NM.pack(c0.x, c0.y, c0.z, rescale_factor(mv),
-                                    c1.x, c1.y, c1.z, 0.0, c2.x, c2.y, c2.z, 0.0)
+_F1 = struct.Struct("f")
+
+
+def palette_entry(mv: glm.mat4, rescale: bool) -> bytes:
+    """One Palette entry; ``rescale``: GL_RESCALE_NORMAL is on (only then is the factor read)."""
+    normal = glm.mat4(normal_matrix(mv)).to_bytes()[:48]  # three columns, w = 0
+    if rescale:
+        normal = normal[:12] + _F1.pack(rescale_factor(mv)) + normal[16:]
+    return mv.to_bytes() + normal
 
 
 def transform_block(state: GLState) -> bytes:
