@@ -99,7 +99,7 @@ def targets(results: dict[str, dict]) -> list[dict]:
         add("soak", "GPU objects at the end == at the check frame",
             s["gpu_objects_end"] == s["gpu_objects_at_check"],
             s["gpu_objects_end"] == s["gpu_objects_at_check"])
-    for name in ("per_draw", "per_draw_matrix"):
+    for name in ("per_draw", "per_draw_matrix", "per_draw_lists"):
         d = glemu(name)
         if d:
             v = d["python_per_draw_s"] * 1e6

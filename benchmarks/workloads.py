@@ -525,6 +525,78 @@ def per_draw_matrix_plain(pc, p: Params):
     return frame
 
 
+_CUBE_FACES = (((0, 0, 1), ((-1, -1, 1), (1, -1, 1), (1, 1, 1), (-1, 1, 1))),
+               ((0, 0, -1), ((-1, -1, -1), (-1, 1, -1), (1, 1, -1), (1, -1, -1))),
+               ((1, 0, 0), ((1, -1, -1), (1, 1, -1), (1, 1, 1), (1, -1, 1))),
+               ((-1, 0, 0), ((-1, -1, -1), (-1, -1, 1), (-1, 1, 1), (-1, 1, -1))),
+               ((0, 1, 0), ((-1, 1, -1), (-1, 1, 1), (1, 1, 1), (1, 1, -1))),
+               ((0, -1, 0), ((-1, -1, -1), (1, -1, -1), (1, -1, 1), (-1, -1, 1))))
+
+
+def _cube_places(count: int):
+    """(x, y, angle) of each cube: a 40-column grid."""
+    cols = 40
+    rows = max(1, (count + cols - 1) // cols)
+    return [(-1.2 + 2.4 * (i % cols) / (cols - 1), -1.2 + 2.4 * (i // cols) / max(1, rows - 1),
+             3.0 * i) for i in range(count)]
+
+
+def per_draw_lists_scene(gl, glu, p: Params):
+    """A cube display list called once per object, each under glPushMatrix, glTranslatef,
+    glRotatef, glScalef, glPopMatrix: the classic "many objects from one list" frame."""
+    s = p.size or 256
+    perspective(gl, s, s, distance=3.0)
+    one_light(gl, (-1.0, 1.0, 2.0, 0.0))
+    lst = gl.glGenLists(1)
+    gl.glNewList(lst, gl.GL_COMPILE)
+    gl.glBegin(gl.GL_QUADS)
+    for n, quad in _CUBE_FACES:
+        gl.glNormal3f(*n)
+        for v in quad:
+            gl.glVertex3f(*v)
+    gl.glEnd()
+    gl.glEndList()
+    places = _cube_places(_small_draws(p))
+    push, pop, tr, rot, sc, call = (gl.glPushMatrix, gl.glPopMatrix, gl.glTranslatef,
+                                    gl.glRotatef, gl.glScalef, gl.glCallList)
+
+    def frame():
+        clear(gl)
+        for x, y, angle in places:
+            push()
+            tr(x, y, 0.0)
+            rot(angle, 1.0, 1.0, 0.0)
+            sc(0.03, 0.03, 0.03)
+            call(lst)
+            pop()
+    return frame
+
+
+def per_draw_lists_plain(pc, p: Params):
+    from glemu._glm import glm
+
+    tris = []
+    for n, (a, b, c, d) in _CUBE_FACES:
+        for v in (a, b, d, b, c, d):  # the quads as GL splits them (v1-v3)
+            tris.append((*v, *n))
+    data = np.array(tris, dtype=np.float32)
+    vao, count = pc.mesh_vao(data[:, :3], data[:, 3:], distance=3.0, light=(-1.0, 1.0, 2.0, 0.0))
+    view = glm.translate(glm.mat4(1.0), glm.vec3(0.0, 0.0, -3.0))
+    models = []
+    for x, y, angle in _cube_places(_small_draws(p)):
+        m = glm.translate(view, glm.vec3(x, y, 0.0))
+        m = glm.rotate(m, glm.radians(angle), glm.normalize(glm.vec3(1.0, 1.0, 0.0)))
+        models.append(glm.scale(m, glm.vec3(0.03)).to_bytes())
+    uniform = pc.prog["u_modelview"]
+
+    def frame():
+        pc.clear()
+        for m in models:
+            uniform.write(m)
+            vao.render(vertices=count)
+    return frame
+
+
 WORKLOADS = [
     Workload("immediate", "1. immediate mode, 60k lit vertices / frame", immediate_scene,
              plain=immediate_plain, vertices=lambda p: p.n(60_000, 6)),
@@ -553,6 +625,9 @@ WORKLOADS = [
     Workload("per_draw_matrix", "9b. per-draw: 1000 small lit draws, each glPushMatrix / "
              "glTranslatef / glPopMatrix", per_draw_matrix_scene, plain=per_draw_matrix_plain,
              draws=_small_draws),
+    Workload("per_draw_lists", "9c. per-draw: 1000 glCallList of a lit cube, each under its "
+             "own glPushMatrix / glTranslatef / glRotatef / glScalef / glPopMatrix",
+             per_draw_lists_scene, plain=per_draw_lists_plain, draws=_small_draws),
 ]
 
 

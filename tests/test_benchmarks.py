@@ -67,6 +67,8 @@ def test_glemu_draws_what_the_scene_asks(results):
     # carries a matrix palette; 20 draws at scale 0.02 fit one palette)
     assert results["per_draw"]["impls"]["glemu"]["per_frame"]["draw_calls"] == 1
     assert results["per_draw_matrix"]["impls"]["glemu"]["per_frame"]["draw_calls"] == 1
+    # small display lists join the batch as well (Context.join_geometry)
+    assert results["per_draw_lists"]["impls"]["glemu"]["per_frame"]["draw_calls"] == 1
 
 
 def test_state_churn_compiles_only_in_the_first_frame(results):
@@ -85,7 +87,7 @@ def test_soak_reports_memory_and_objects(results):
 def test_targets_table_and_json(doc, results, capsys):
     names = {t["workload"] for t in doc["targets"]}
     assert {"immediate", "display_list", "vertex_arrays", "state_churn", "fill_phong", "soak",
-            "per_draw", "per_draw_matrix", "lights8_phong"} <= names
+            "per_draw", "per_draw_matrix", "per_draw_lists", "lights8_phong"} <= names
     assert "targets (ratios from this run)" in doc["stdout"]
     assert doc["targets"] == json.loads(json.dumps(run.targets(results), default=str))
     run.print_table(list(results.values()))
