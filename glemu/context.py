@@ -523,7 +523,11 @@ class Context:
         self.renderer.draw_static(item.source, item.segments)
 
     # -- textures ----------------------------------------------------------------------------------
-    def textures_get(self, name: int):
+    def textures_get(self, name: int, target: int = 0x0DE1):
+        """The texture object a binding ``name`` of ``target`` (GL_TEXTURE_2D or _1D) names;
+        each target's object 0 is its own (kept at key -1 for GL_TEXTURE_1D)."""
+        if name == 0 and target == 0x0DE0:
+            return self.textures.get(-1)
         return self.textures.get(name)
 
     # -- reading the frame -------------------------------------------------------------------------

@@ -129,6 +129,9 @@ vec4 glemu_texture_env(vec4 cf, vec4 t) {
 // GL_CLAMP_TO_BORDER reads the border colour half a texel outside); bit 2: mipmapped, the level
 // of detail from the unclamped coordinates (the driver's own, queried, where it can be).
 vec4 glemu_texture_lookup(vec4 tc) {
+#ifdef TEX_1D
+    tc.y = 0.5 * tc.w;  // GL_TEXTURE_1D: one row, only s (and q) count
+#endif
 #if TEX_CLAMP == 0
     return textureProj(u_texture0, tc);
 #else

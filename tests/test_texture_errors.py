@@ -38,27 +38,31 @@ def _mesa_error(name, args):
     return int(PGL.glGetError())
 
 
-@pytest.fixture()
-def both(diff):
-    """A bound texture object with a 4x4 RGBA level 0 on both sides."""
+def texture_pair(diff, target: int, upload):
+    """A bound texture object of ``target`` on both sides, its level 0 loaded by
+    ``upload(gl)``; yields ``diff``, then deletes the Mesa object and resets glemu."""
     diff.mesa.make_current()
     while PGL.glGetError():
         pass
     mt = PGL.glGenTextures(1)
-    PGL.glBindTexture(PGL.GL_TEXTURE_2D, mt)
-    PGL.glTexImage2D(PGL.GL_TEXTURE_2D, 0, PGL.GL_RGBA, 4, 4, 0, PGL.GL_RGBA,
-                     PGL.GL_UNSIGNED_BYTE, D4)
+    PGL.glBindTexture(target, mt)
+    upload(PGL)
     diff.glemu.reset()
-    et = EG.glGenTextures(1)
-    EG.glBindTexture(EG.GL_TEXTURE_2D, et)
-    EG.glTexImage2D(EG.GL_TEXTURE_2D, 0, EG.GL_RGBA, 4, 4, 0, EG.GL_RGBA, EG.GL_UNSIGNED_BYTE,
-                    D4)
+    EG.glBindTexture(target, EG.glGenTextures(1))
+    upload(EG)
     yield diff
     diff.mesa.make_current()
-    PGL.glBindTexture(PGL.GL_TEXTURE_2D, 0)
+    PGL.glBindTexture(target, 0)
     PGL.glDeleteTextures([mt])
     PGL.glTexEnvi(PGL.GL_TEXTURE_ENV, PGL.GL_TEXTURE_ENV_MODE, PGL.GL_MODULATE)
     diff.glemu.reset()
+
+
+@pytest.fixture()
+def both(diff):
+    """A bound texture object with a 4x4 RGBA level 0 on both sides."""
+    yield from texture_pair(diff, T2, lambda gl: gl.glTexImage2D(
+        T2, 0, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, D4))
 
 
 G = PGL

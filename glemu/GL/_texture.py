@@ -121,6 +121,32 @@ glTexImage2Di, glTexSubImage2Di = _typed(E.GL_INT, np.int32)
 glTexImage2Df, glTexSubImage2Df = _typed(E.GL_FLOAT, np.float32)
 
 
+def glTexImage1D(target, level, internalformat, width, border, format, type, pixels=None):
+    ctx = _ctx()
+    w = _int(width)
+    image = _unpacked(ctx, w, 1, format, type, pixels)
+    return ctx.call("glTexImage1D", TX.tex_image_1d, int(target), _int(level),
+                    int(internalformat), w, _int(border), int(format), int(type), image)
+
+
+def glTexSubImage1D(target, level, xoffset, width, format, type, pixels):
+    ctx = _ctx()
+    w = _int(width)
+    image = _unpacked(ctx, w, 1, format, type, pixels)
+    return ctx.call("glTexSubImage1D", TX.tex_sub_image_2d, int(target), _int(level),
+                    _int(xoffset), 0, w, 1, int(format), int(type), image, 1)
+
+
+def glCopyTexImage1D(target, level, internalformat, x, y, width, border):
+    return _ctx().call("glCopyTexImage1D", TX.copy_tex_image_2d, int(target), _int(level),
+                       int(internalformat), _int(x), _int(y), _int(width), 1, _int(border), 1)
+
+
+def glCopyTexSubImage1D(target, level, xoffset, x, y, width):
+    return _ctx().call("glCopyTexSubImage1D", TX.copy_tex_sub_image_2d, int(target),
+                       _int(level), _int(xoffset), 0, _int(x), _int(y), _int(width), 1, 1)
+
+
 def glCopyTexImage2D(target, level, internalformat, x, y, width, height, border):
     return _ctx().call("glCopyTexImage2D", TX.copy_tex_image_2d, int(target), _int(level),
                        int(internalformat), _int(x), _int(y), _int(width), _int(height),

@@ -1,5 +1,5 @@
-"""gluScaleImage and gluBuild2DMipmaps, with libGLU's (SGI's) rules, so that mipmapped images
-match Mesa + libGLU texel for texel.
+"""gluScaleImage, gluBuild1DMipmaps and gluBuild2DMipmaps, with libGLU's (SGI's) rules, so
+that mipmapped images match Mesa + libGLU texel for texel.
 
 * gluBuild2DMipmaps rounds each dimension to a power of two (libGLU's "nearest power": 3 -> 4,
   5 -> 4, 6 -> 8 ...), scales the image to it with a box filter over the covered area, then
@@ -7,6 +7,9 @@ match Mesa + libGLU texel for texel.
   uploading every level with glTexImage2D.
 * gluScaleImage converts to 16 bits a component (c * 257), box-filters (another filter than
   gluBuild2DMipmaps' own: libGLU has two), and converts back (c >> 8).
+* gluBuild1DMipmaps works in those 16 bits throughout: each level is the previous one scaled
+  to half the width by gluScaleImage's filter (pairs averaged, truncated), and is uploaded as
+  GL_UNSIGNED_SHORT.
 
 The float arithmetic is done in single precision, operation for operation as libGLU's C code
 evaluates it (its float variables, the doubles its constants promote to), so that truncations
@@ -23,7 +26,7 @@ from glemu import _enums as E
 from glemu.commands import pixels as PX
 from glemu.error import NotEmulatedError
 
-__all__ = ["gluBuild2DMipmaps", "gluScaleImage"]
+__all__ = ["gluBuild1DMipmaps", "gluBuild2DMipmaps", "gluScaleImage"]
 
 F32 = np.float32
 GLU_INVALID_ENUM, GLU_INVALID_VALUE, GLU_INVALID_OPERATION = 100900, 100901, 100904
@@ -299,6 +302,41 @@ def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data)
                 break
             img = _halve_ubyte(img)
             level += 1
+    finally:
+        ctx.pixel_store = saved
+    return 0
+
+
+def gluBuild1DMipmaps(target, internalFormat, width, format, type, data):
+    """libGLU's gluBuild1DMipmaps: the row in 16-bit components, scaled to the nearest power of
+    two, then each level scaled from the one before to half the width, every level uploaded
+    with glTexImage1D as GL_UNSIGNED_SHORT.  Returns 0 or a GLU error code."""
+    import glemu.GL as gl
+    from glemu.context import current
+    from glemu.state.pixels import PixelStoreState
+
+    w = int(width)
+    err = _check(format, type)
+    if err:
+        return err
+    if w < 1:
+        return GLU_INVALID_VALUE
+    ctx = current()
+    img = PX.unpack(ctx, w, 1, format, type, data).astype(np.uint16) * np.uint16(257)
+    new_width = _nearest_power(w)
+    while new_width > 16384:  # libGLU asks proxy textures: Mesa takes up to 16384
+        new_width //= 2
+    levels = new_width.bit_length() - 1
+    saved = ctx.pixel_store
+    ctx.pixel_store = PixelStoreState(unpack_alignment=1, pack_alignment=saved.pack_alignment)
+    try:
+        for level in range(levels + 1):
+            if img.shape[1] != new_width:
+                img = _scale_ushort(img, new_width, 1)
+            gl.glTexImage1D(target, level, internalFormat, img.shape[1], 0, format,
+                            int(E.GL_UNSIGNED_SHORT), np.ascontiguousarray(img))
+            if new_width > 1:
+                new_width //= 2
     finally:
         ctx.pixel_store = saved
     return 0

@@ -186,6 +186,7 @@ def _getters() -> dict[int, Callable]:
     # textures
     tu = lambda c: c.state.texture.units[c.state.texture.active]  # noqa: E731
     add("GL_TEXTURE_BINDING_2D", lambda c: (tu(c).bound_2d,))
+    add("GL_TEXTURE_BINDING_1D", lambda c: (tu(c).bound_1d,))
     add("GL_ACTIVE_TEXTURE", lambda c: (int(E.GL_TEXTURE0) + c.state.texture.active,))
     add("GL_CLIENT_ACTIVE_TEXTURE", lambda c: (int(E.GL_TEXTURE0),))
     # pixel storage, zoom, texture environment

@@ -3,7 +3,7 @@ texture environment, with the errors Mesa gives.
 
 Images arrive unpacked (see ``glemu.commands.pixels.unpack``); here they are converted to RGBA
 (section 3.6.4), then to the internal format's base format (Table 3.15) and stored as 8-bit
-texels, as Mesa stores the unsized and 8-bit internal formats.  Only the 2D target is emulated;
+texels, as Mesa stores the unsized and 8-bit internal formats.  The 1D and 2D targets are emulated (a 1D texture is a one-row 2D one on the GPU);
 1D, 3D and cube-map images raise NotEmulatedError.
 """
 from __future__ import annotations
@@ -75,12 +75,23 @@ def _object(ctx, name: int) -> TextureObject | None:
     return ctx.textures.get(int(name))
 
 
-def default_object(ctx) -> TextureObject:
-    """Texture object 0 of GL_TEXTURE_2D: it exists from the start and may hold images."""
-    tex = ctx.textures.get(0)
+#: Where ctx.textures keeps texture object 0 of GL_TEXTURE_1D (that of GL_TEXTURE_2D is at 0):
+#: each target has its own default object (section 3.8.12).
+DEFAULT_1D_KEY = -1
+
+
+def default_object(ctx, target: int = GL_TEXTURE_2D) -> TextureObject:
+    """Texture object 0 of ``target``: it exists from the start and may hold images."""
+    key = DEFAULT_1D_KEY if target == GL_TEXTURE_1D else 0
+    tex = ctx.textures.get(key)
     if tex is None:
-        tex = ctx.textures[0] = TextureObject(0, GL_TEXTURE_2D)
+        tex = ctx.textures[key] = TextureObject(0, target)
     return tex
+
+
+def object_named(ctx, target: int, name: int) -> TextureObject | None:
+    """The object a unit's binding ``name`` of ``target`` refers to (0: the default one)."""
+    return default_object(ctx, target) if name == 0 else ctx.textures.get(name)
 
 
 def gen_textures(ctx, n: int) -> list[int]:
@@ -146,16 +157,15 @@ def bind_texture(ctx, target, name) -> None:
 
 
 def bound(ctx, target: int) -> TextureObject:
-    """The object bound to GL_TEXTURE_2D of the active unit (INVALID_ENUM for other targets)."""
+    """The object bound to GL_TEXTURE_1D or GL_TEXTURE_2D of the active unit (INVALID_ENUM for
+    other targets)."""
     t = int(target)
-    if t == GL_TEXTURE_1D:
-        raise NotEmulatedError("1D textures")
     if t in _OTHER_TARGETS:
         raise NotEmulatedError(f"{_OTHER_TARGETS[t]} textures")
-    if t != GL_TEXTURE_2D:
+    if t not in _TARGETS:
         raise invalid_enum(f"texture target 0x{t:X}")
-    name = ctx.state.texture.units[ctx.state.texture.active].bound_2d
-    return default_object(ctx) if name == 0 else ctx.textures[name]
+    unit = ctx.state.texture.units[ctx.state.texture.active]
+    return object_named(ctx, t, unit.bound_1d if t == GL_TEXTURE_1D else unit.bound_2d)
 
 
 # -- images (sections 3.8.1 - 3.8.3) -------------------------------------------------------------
@@ -235,10 +245,26 @@ def tex_image_2d(ctx, target, level, internal, width, height, border, fmt, gltyp
         if t == GL_TEXTURE_1D:
             raise invalid_enum("glTexImage2D(GL_TEXTURE_1D)")
         raise NotEmulatedError("cube-map and 3D textures")
+    _store_image(ctx, t, level, internal, width, height, border, fmt, gltype, image,
+                 "glTexImage2D")
+
+
+def tex_image_1d(ctx, target, level, internal, width, border, fmt, gltype, image) -> None:
+    """glTexImage1D (section 3.8.1): a one-row image; ``image`` as for glTexImage2D."""
+    t = int(target)
+    if t == int(E.GL_PROXY_TEXTURE_1D):
+        raise NotEmulatedError("glTexImage1D(GL_PROXY_TEXTURE_1D)")
+    if t != GL_TEXTURE_1D:
+        raise invalid_enum(f"glTexImage1D target 0x{t:X}")
+    _store_image(ctx, t, level, internal, width, 1, border, fmt, gltype, image, "glTexImage1D")
+
+
+def _store_image(ctx, t, level, internal, width, height, border, fmt, gltype, image,
+                 what: str) -> None:
     level, width, height, border = int(level), int(width), int(height), int(border)
     base = internal_base(internal)
-    _check_image_format(fmt, gltype, base, "glTexImage2D")
-    _check_level_size(level, width, height, border)
+    _check_image_format(fmt, gltype, base, what)
+    _check_level_size(level, width, height if t == GL_TEXTURE_2D else 1 + 2 * border, border)
     tex = bound(ctx, t)
     if image is None:
         texels = np.zeros((height, width, 4), dtype=np.uint8)
@@ -253,10 +279,11 @@ def _is_cube_face(t: int) -> bool:
     return int(E.GL_TEXTURE_CUBE_MAP_POSITIVE_X) <= t <= int(E.GL_TEXTURE_CUBE_MAP_NEGATIVE_Z)
 
 
-def _sub_level(ctx, target, level, x: int, y: int, w: int, h: int, what: str):
-    """The object and level a glTexSubImage2D / glCopyTexSubImage2D writes, checked."""
+def _sub_level(ctx, target, level, x: int, y: int, w: int, h: int, what: str,
+               dims: int = 2):
+    """The object and level a glTex[Copy]SubImage{1,2}D writes, checked."""
     t = int(target)
-    if t != GL_TEXTURE_2D:
+    if t != (GL_TEXTURE_2D if dims == 2 else GL_TEXTURE_1D):
         if t in _OTHER_TARGETS or _is_cube_face(t):
             raise NotEmulatedError("cube-map and 3D textures")
         raise invalid_enum(f"{what} target 0x{t:X}")
@@ -281,11 +308,12 @@ def _changed(tex: TextureObject, level: int) -> None:
 
 
 def tex_sub_image_2d(ctx, target, level, xoffset, yoffset, width, height, fmt, gltype,
-                     image) -> None:
-    if int(target) == GL_TEXTURE_2D:
-        PX.check_format_type(fmt, gltype, "glTexSubImage2D")
+                     image, dims: int = 2) -> None:
+    what = f"glTexSubImage{dims}D"
+    if int(target) == (GL_TEXTURE_2D if dims == 2 else GL_TEXTURE_1D):
+        PX.check_format_type(fmt, gltype, what)
     x, y, w, h = int(xoffset), int(yoffset), int(width), int(height)
-    tex, img = _sub_level(ctx, target, level, x, y, w, h, "glTexSubImage2D")
+    tex, img = _sub_level(ctx, target, level, x, y, w, h, what, dims)
     if w == 0 or h == 0 or image is None:
         return
     img.texels[y:y + h, x:x + w] = to_texels(PX.transferred_rgba(ctx, image, fmt), img.base)
@@ -304,26 +332,30 @@ def _read_framebuffer(ctx, x: int, y: int, w: int, h: int) -> np.ndarray:
     return rgba
 
 
-def copy_tex_image_2d(ctx, target, level, internal, x, y, width, height, border) -> None:
-    """glCopyTexImage2D (section 3.8.2): the image comes from the colour buffer."""
-    if int(target) != GL_TEXTURE_2D:
-        raise invalid_enum(f"glCopyTexImage2D target 0x{int(target):X}")
+def copy_tex_image_2d(ctx, target, level, internal, x, y, width, height, border,
+                      dims: int = 2) -> None:
+    """glCopyTexImage{1,2}D (section 3.8.2): the image comes from the colour buffer (one row
+    of it for 1D)."""
+    what = f"glCopyTexImage{dims}D"
+    if int(target) != (GL_TEXTURE_2D if dims == 2 else GL_TEXTURE_1D):
+        raise invalid_enum(f"{what} target 0x{int(target):X}")
     level, w, h, border = int(level), int(width), int(height), int(border)
     if int(internal) not in INTERNAL_FORMATS and int(internal) not in OTHER_INTERNAL_FORMATS:
-        raise invalid_enum(f"glCopyTexImage2D internal format 0x{int(internal):X} (Mesa)")
+        raise invalid_enum(f"{what} internal format 0x{int(internal):X} (Mesa)")
     base = internal_base(internal)
     if base == -1:
         raise NotEmulatedError("depth textures")
-    _check_level_size(level, w, h, border)
+    _check_level_size(level, w, h if dims == 2 else 1 + 2 * border, border)
     tex = bound(ctx, target)
     texels = to_texels(_read_framebuffer(ctx, int(x), int(y), w, h), base)
     tex.levels[level] = TextureImage(w, h, int(internal), base, texels, border)
     _changed(tex, level)
 
 
-def copy_tex_sub_image_2d(ctx, target, level, xoffset, yoffset, x, y, width, height) -> None:
+def copy_tex_sub_image_2d(ctx, target, level, xoffset, yoffset, x, y, width, height,
+                          dims: int = 2) -> None:
     xo, yo, w, h = int(xoffset), int(yoffset), int(width), int(height)
-    tex, img = _sub_level(ctx, target, level, xo, yo, w, h, "glCopyTexSubImage2D")
+    tex, img = _sub_level(ctx, target, level, xo, yo, w, h, f"glCopyTexSubImage{dims}D", dims)
     if w == 0 or h == 0:
         return
     img.texels[yo:yo + h, xo:xo + w] = to_texels(_read_framebuffer(ctx, int(x), int(y), w, h),
@@ -416,9 +448,9 @@ def tex_parameter(ctx, target, pname, values, vector: bool, integer: bool) -> No
 def get_tex_parameter(ctx, target, pname) -> tuple:
     """glGetTexParameter: the values as numbers (the API layer types them)."""
     t = int(target)
-    if t != GL_TEXTURE_2D:
-        if t in _TARGETS or t in _OTHER_TARGETS:
-            raise NotEmulatedError("glGetTexParameter of targets other than GL_TEXTURE_2D")
+    if t not in _TARGETS:
+        if t in _OTHER_TARGETS:
+            raise NotEmulatedError(f"glGetTexParameter({_OTHER_TARGETS[t]})")
         raise invalid_enum(f"texture target 0x{t:X}")
     tex = bound(ctx, t)
     name = _P.get(int(pname))
@@ -450,8 +482,8 @@ _SIZES = {  # base -> component sizes that are 8
 
 def get_tex_level_parameter(ctx, target, level, pname) -> tuple:
     t = int(target)
-    if t != GL_TEXTURE_2D:
-        if t == GL_PROXY_TEXTURE_2D:
+    if t not in _TARGETS:
+        if t in (GL_PROXY_TEXTURE_2D, int(E.GL_PROXY_TEXTURE_1D)):
             raise NotEmulatedError("proxy textures")
         raise invalid_enum(f"texture target 0x{t:X}")
     level = int(level)
@@ -532,10 +564,10 @@ def save_bound_params(ctx, saved_state) -> None:
     """Called by glPushAttrib on the pushed copy: remember the bound objects' parameters."""
     params = {}
     for unit in ctx.state.texture.units:
-        name = unit.bound_2d
-        tex = default_object(ctx) if name == 0 else ctx.textures.get(name)
-        if tex is not None:
-            params[name] = tex.params()
+        for target, name in ((GL_TEXTURE_2D, unit.bound_2d), (GL_TEXTURE_1D, unit.bound_1d)):
+            tex = object_named(ctx, target, name)
+            if tex is not None:
+                params[(target, name)] = tex.params()
     saved_state.saved_params = params
 
 
@@ -545,8 +577,8 @@ def restore_bound_params(ctx) -> None:
     ctx.state.texture.saved_params = None
     if not saved:
         return
-    for name, params in saved.items():
-        tex = default_object(ctx) if name == 0 else ctx.textures.get(name)
+    for (target, name), params in saved.items():
+        tex = object_named(ctx, target, name)
         if tex is None:
             continue
         for k, v in params.items():

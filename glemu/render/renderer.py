@@ -33,6 +33,7 @@ from glemu.render.textures import TextureManager, clamp_code, is_complete
 from glemu.state import GLState
 
 GL_FLAT, GL_PHONG_WIN = 0x1D00, 0x80EA
+GL_TEXTURE_1D, GL_TEXTURE_2D = 0x0DE0, 0x0DE1
 GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
 GL_FRONT, GL_BACK, GL_FRONT_AND_BACK, GL_CCW = 0x0404, 0x0405, 0x0408, 0x0901
 _FACE_BITS = {GL_FRONT: 1, GL_BACK: 2, GL_FRONT_AND_BACK: 3}
@@ -78,13 +79,19 @@ class Renderer:
     def _texture_key(self):
         st = self.state
         unit = st.texture.units[0]
-        if not unit.enabled_2d or self.texture_lookup is None:
+        if self.texture_lookup is None:
             return None, None
-        tex = self.texture_lookup(unit.bound_2d)
+        # Section 3.8.16: GL_TEXTURE_2D takes precedence over GL_TEXTURE_1D.
+        if unit.enabled_2d:
+            tex, one_d = self.texture_lookup(unit.bound_2d, GL_TEXTURE_2D), False
+        elif unit.enabled_1d:
+            tex, one_d = self.texture_lookup(unit.bound_1d, GL_TEXTURE_1D), True
+        else:
+            return None, None
         if tex is None or not is_complete(tex):
             return None, None
         return (TEX_ENV_CODES[unit.env_mode], tex.levels[tex.base_level].base,
-                clamp_code(tex)), tex
+                clamp_code(tex), one_d), tex
 
     def _light_facts(self, lt) -> tuple:
         """The light and light-model facts of the key; cached while ``lt.serial`` (bumped by

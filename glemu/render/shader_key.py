@@ -47,8 +47,9 @@ class ShaderKey:
     #: the material is uniform (no GL_COLOR_MATERIAL, no per-vertex material): lighting reads
     #: the precomputed material x light products (shaders/lighting.glsl, LIGHT_PRODUCTS).
     light_products: bool = False
-    #: (TEX_ENV code, TEX_FORMAT code, TEX_CLAMP code) when 2D texturing is on, else None.
-    texture: tuple[int, int, int] | None = None
+    #: (TEX_ENV code, TEX_FORMAT code, TEX_CLAMP code, 1D) when texturing is on, else None;
+    #: 1D: the texture is GL_TEXTURE_1D's (a one-row texture sampled at t = 0.5).
+    texture: tuple[int, int, int, bool] | None = None
     #: TEXGEN_S..Q codes (glemu.commands.texgen.MODE_CODES, 0: off) while texturing.
     texgen: tuple[int, int, int, int] = (0, 0, 0, 0)
     fog: int = 0
@@ -114,6 +115,8 @@ class ShaderKey:
             d["TEX_ENV"] = str(self.texture[0])
             d["TEX_FORMAT"] = str(self.texture[1])
             d["TEX_CLAMP"] = str(self.texture[2])
+            if self.texture[3]:
+                d["TEX_1D"] = "1"
         d["FOG_MODE"] = str(self.fog)
         d["ALPHA_FUNC"] = str(self.alpha_func)
         d["CLIP_PLANE_MASK"] = str(self.clip_mask)

@@ -3,7 +3,9 @@
 A texture object's texels are uploaded only when its images changed (``image_serial``), its
 sampling parameters sent only when they changed (``param_serial``).  The GPU texture holds the
 levels from GL_TEXTURE_BASE_LEVEL on (its level 0 is the base level), RGBA8, laid out as
-shaders/ff.frag reads the base formats.
+shaders/ff.frag reads the base formats.  A GL_TEXTURE_1D texture is a one-row 2D texture the
+fragment stage samples at t = 0.5 (TEX_1D): filtering and the level of detail then depend on s
+alone, as for a 1D texture (section 3.8.8).
 
 GL_CLAMP (gone from core profiles) is emulated as llvmpipe implements it: the coordinate is
 clamped to [0, 1], then a linear filter reads the border colour for texels outside the image
@@ -19,7 +21,7 @@ import numpy as np
 
 from glemu.state.texture import TextureObject
 
-GL_TEXTURE_2D = 0x0DE1
+GL_TEXTURE_1D, GL_TEXTURE_2D = 0x0DE0, 0x0DE1
 GL_NEAREST, GL_LINEAR = 0x2600, 0x2601
 GL_CLAMP, GL_CLAMP_TO_EDGE, GL_REPEAT, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT = (
     0x2900, 0x812F, 0x2901, 0x812D, 0x8370)
@@ -68,7 +70,9 @@ def clamp_code(tex: TextureObject) -> int:
     (textureGrad)."""
     if tex.mag_filter != GL_LINEAR:
         return 0
-    code = (1 if tex.wrap_s == GL_CLAMP else 0) | (2 if tex.wrap_t == GL_CLAMP else 0)
+    one_d = tex.target == GL_TEXTURE_1D  # (a 1D texture has no t: its wrap_t is unused)
+    code = (1 if tex.wrap_s == GL_CLAMP else 0) | (
+        2 if tex.wrap_t == GL_CLAMP and not one_d else 0)
     if code and tex.min_filter in MIPMAP_FILTERS:
         code |= 4
     return code
@@ -171,7 +175,10 @@ class TextureManager:
         p.i(GL_TEXTURE_MIN_FILTER, tex.min_filter)
         p.i(GL_TEXTURE_MAG_FILTER, tex.mag_filter)
         p.i(GL_TEXTURE_WRAP_S, _gpu_wrap(tex, tex.wrap_s))
-        p.i(GL_TEXTURE_WRAP_T, _gpu_wrap(tex, tex.wrap_t))
+        # a GL_TEXTURE_1D texture is one row sampled at t = 0.5: t must not wrap or blend in
+        # a border
+        p.i(GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE if tex.target == GL_TEXTURE_1D
+            else _gpu_wrap(tex, tex.wrap_t))
         p.fv(GL_TEXTURE_BORDER_COLOR, tex.border_color)
         p.f(GL_TEXTURE_MIN_LOD, tex.min_lod)
         p.f(GL_TEXTURE_MAX_LOD, tex.max_lod)
