@@ -83,8 +83,8 @@ class GlemuImpl:
         r = self.ctx.renderer
         for label, src in (("stream", r.stream), ("poly_stream", r.poly_stream)):
             counts[f"{label}.vaos"] = len(src._vaos)
-            counts[f"{label}.bytes"] = sum(b.size for b in (src.vbo, src.mbo, src.ibo, src.ebo, src.xbo)
-                                           if b is not None)
+            buffers = (src.vbo, src.mbo, src.ibo, src.ebo, src.xbo)
+            counts[f"{label}.bytes"] = sum(b.size for b in buffers if b is not None)
         counts["programs"] = len(r.programs)
         counts["display_lists"] = len(self.ctx.lists)
         return counts

@@ -246,7 +246,7 @@ class Context:
         except GLErrorCode as e:
             return self.set_error(e.code, name, args, e.detail)
 
-    # -- modelview changes inside a batch -----------------------------------------------------------
+    # -- modelview changes inside a batch -------------------------------------------------------
     def matrix_joins_batch(self) -> bool:
         """Whether a modelview command now joins the pending immediate-mode batch instead of
         drawing it first: small objects each under its own glPushMatrix / glTranslate /

@@ -3,8 +3,9 @@ texture environment, with the errors Mesa gives.
 
 Images arrive unpacked (see ``glemu.commands.pixels.unpack``); here they are converted to RGBA
 (section 3.6.4), then to the internal format's base format (Table 3.15) and stored as 8-bit
-texels, as Mesa stores the unsized and 8-bit internal formats.  The 1D and 2D targets are emulated (a 1D texture is a one-row 2D one on the GPU);
-1D, 3D and cube-map images raise NotEmulatedError.
+texels, as Mesa stores the unsized and 8-bit internal formats.  The 1D and 2D targets are
+emulated (a 1D texture is a one-row 2D one on the GPU); 3D and cube-map images raise
+NotEmulatedError.
 """
 from __future__ import annotations
 

@@ -26,7 +26,7 @@ _MATERIAL_OFFSETS = {"ambient": 0, "diffuse": 4, "specular": 8, "emission": 12, 
 
 
 _CHUNK = 4096
-_CHUNK_PACK = {"f": struct.Struct(f"{_CHUNK}f").pack_into, "d": struct.Struct(f"{_CHUNK}d").pack_into}
+_CHUNK_PACK = {code: struct.Struct(f"{_CHUNK}{code}").pack_into for code in "fd"}
 
 
 def _floats(values: list, dtype=np.float32) -> np.ndarray:
