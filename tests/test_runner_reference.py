@@ -100,6 +100,25 @@ def test_teapot_matches_freeglut(xvfb):
         assert differing(actual, expected) <= bound
 
 
+@pytest.mark.parametrize("frames", [1, 7])
+def test_many_small_objects_match_freeglut(xvfb, frames, monkeypatch):
+    """A course-style program drawing ~70 small objects a frame (GLUT shapes and display lists
+    each under its own matrix and material, a 1D-textured torus, bitmap text): the objects
+    join a few batches (matrix palette, joined compiled geometry) and the frame is freeglut's
+    on Mesa to the pixel."""
+    from glemu.render.renderer import Renderer
+
+    script = SCRIPTS / "many_objects.py"
+    expected = reference_frame(xvfb, script, frames)
+    draws = []
+    original = Renderer._draw
+    monkeypatch.setattr(Renderer, "_draw",
+                        lambda self, *a, **k: (draws.append(1), original(self, *a, **k))[1])
+    actual = run_script(str(script), frames=frames)
+    assert differing(actual, expected) == 0
+    assert len(draws) <= 16 * frames  # one draw per object would be ~75 a frame
+
+
 def test_cli_snapshot_matches_freeglut(xvfb, tmp_path):
     out = tmp_path / "cube.png"
     proc = glemu_run(["--headless", "--frames", "6", "--size", "200x150", "--snapshot",
