@@ -36,6 +36,8 @@ layout(std140) uniform Transform {
     vec4 u_viewport;        // window = ndc * zw + xy: x + w / 2, y + h / 2, w / 2, h / 2
     vec4 u_texgen_object[4];  // GL_OBJECT_PLANE of S, T, R, Q
     vec4 u_texgen_eye[4];     // GL_EYE_PLANE of S, T, R, Q (already times the inverse modelview)
+    vec4 u_point_size;        // glPointSize, GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX
+    vec4 u_point_attenuation; // GL_POINT_DISTANCE_ATTENUATION a, b, c
 };
 
 layout(std140) uniform Lighting {

@@ -9,6 +9,9 @@
     v_out.eye_pos = v_in[i].eye_pos;
     v_out.eye_normal = v_in[i].eye_normal;
     v_out.facing = v_in[i].facing;
+#if defined(POINT_ATTENUATION) && defined(POINT_SMOOTH)
+    v_out.point_size = v_in[i].point_size;
+#endif
 #if defined(PHONG) && defined(PER_VERTEX_MATERIAL)
     v_out.mat_front = v_in[i].mat_front;
     v_out.mat_front_shininess = v_in[i].mat_front_shininess;

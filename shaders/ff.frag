@@ -33,8 +33,13 @@ in vec2 v_pixel_uv;
 // ramp is selected the wrong way round, so the rim is not faded).  Returns the factor, or a
 // negative value for fragments outside the point.
 float glemu_smooth_point_coverage() {
-    float r = 0.5 * u_transform_misc.z;
-    vec2 off = (gl_PointCoord - 0.5) * u_transform_misc.z;
+#ifdef POINT_ATTENUATION
+    float size = v_in.point_size;
+#else
+    float size = u_transform_misc.z;
+#endif
+    float r = 0.5 * size;
+    vec2 off = (gl_PointCoord - 0.5) * size;
     float d2 = dot(off, off);
     if (d2 > r * r) return -1.0;
     float inner = (r - 1.0) * (r - 1.0);

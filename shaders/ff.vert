@@ -63,6 +63,24 @@ float glemu_rescale_factor() {
 }
 #endif
 
+#ifdef POINT_ATTENUATION
+// Section 3.4: derived size = clamp(size * sqrt(1 / (a + b d + c d^2)), min, max), d the
+// eye-coordinate distance from the eye to the vertex; then the rasterized width as for a
+// constant size (uniforms.aliased_point_size / smooth_point_size).
+float glemu_attenuated_point_size(vec4 eye) {
+    float d = length(eye.xyz);
+    vec3 k = u_point_attenuation.xyz;
+    float factor = k.x + d * (k.y + d * k.z);
+    float derived = min(max(u_point_size.x * inversesqrt(factor), u_point_size.y),
+                        u_point_size.z);
+#ifdef POINT_SMOOTH
+    return min(max(derived, 2.0), 255.0);
+#else
+    return min(max(ceil(derived - 0.5), 1.0), 255.0);
+#endif
+}
+#endif
+
 vec3 glemu_eye_normal() {
     vec3 n = glemu_normal_matrix() * in_normal;
 #ifdef NORMALIZE
@@ -129,6 +147,12 @@ void main() {
     gl_PointSize = u_transform_misc.y;
 #ifdef POINT_SMOOTH
     gl_PointSize = u_transform_misc.z;
+#endif
+#ifdef POINT_ATTENUATION
+    gl_PointSize = glemu_attenuated_point_size(eye);
+#if defined(POINT_SMOOTH)
+    v_out.point_size = gl_PointSize;
+#endif
 #endif
 #if defined(POINT_SNAP) && !defined(USE_GEOMETRY)
     gl_Position = glemu_snap_point(gl_Position, gl_PointSize);

@@ -18,6 +18,11 @@
 #else
 #define GLEMU_MATERIAL_VARYINGS
 #endif
+#if defined(POINT_ATTENUATION) && defined(POINT_SMOOTH)
+#define GLEMU_POINT_VARYINGS flat float point_size;  /* the size of this round point */
+#else
+#define GLEMU_POINT_VARYINGS
+#endif
 #define GLEMU_VARYINGS \
     SHADE vec4 front;       /* lit front colour, or the vertex colour when unlit */ \
     SHADE vec4 back;        /* lit back colour (two-sided lighting) */ \
@@ -28,4 +33,5 @@
     vec3 eye_pos;           /* GL_PHONG_WIN */ \
     vec3 eye_normal;        /* GL_PHONG_WIN */ \
     flat float facing;      /* set by the geometry stage: 1 front, 0 back */ \
+    GLEMU_POINT_VARYINGS \
     GLEMU_MATERIAL_VARYINGS

@@ -308,6 +308,17 @@ def glPointSize(size):
     return _call("glPointSize", R.point_size, size)
 
 
+def glPointParameterf(pname, param):
+    return _call("glPointParameterf", R.point_parameter, pname, (param,), False)
+
+
+def glPointParameterfv(pname, params):
+    return _call("glPointParameterfv", R.point_parameter, pname, _params(params), True)
+
+
+glPointParameteri, glPointParameteriv = glPointParameterf, glPointParameterfv
+
+
 def glLineWidth(width):
     return _call("glLineWidth", R.line_width, width)
 

@@ -101,6 +101,10 @@ def _getters() -> dict[int, Callable]:
         X.GL_REFLECTION_VECTOR_GLEMU if lt(c).mirror_specular else X.GL_HALFWAY_VECTOR_GLEMU),)
     # rasterization
     add("GL_POINT_SIZE", lambda c: (c.state.point.size,))
+    add("GL_POINT_SIZE_MIN", lambda c: (c.state.point.size_min,))
+    add("GL_POINT_SIZE_MAX", lambda c: (c.state.point.size_max,))
+    add("GL_POINT_FADE_THRESHOLD_SIZE", lambda c: (c.state.point.fade_threshold,))
+    add("GL_POINT_DISTANCE_ATTENUATION", lambda c: c.state.point.attenuation)
     add("GL_LINE_WIDTH", lambda c: (c.state.line.width,))
     add("GL_LINE_STIPPLE_PATTERN", lambda c: (c.state.line.stipple_pattern,))
     add("GL_LINE_STIPPLE_REPEAT", lambda c: (c.state.line.stipple_factor,))

@@ -168,6 +168,33 @@ def point_size(ctx, size) -> None:
     ctx.state.point.size = float(size)
 
 
+_POINT_PARAMETERS = {int(E.GL_POINT_SIZE_MIN): "size_min", int(E.GL_POINT_SIZE_MAX): "size_max",
+                     int(E.GL_POINT_FADE_THRESHOLD_SIZE): "fade_threshold"}
+
+
+def point_parameter(ctx, pname, values: tuple, vector: bool) -> None:
+    """glPointParameter{f,i}[v] (section 3.4).  The scalar forms with
+    GL_POINT_DISTANCE_ATTENUATION are GL_INVALID_ENUM, as the specification has it (Mesa
+    accepts them); negative sizes and thresholds are GL_INVALID_VALUE."""
+    p = int(pname)
+    pt = ctx.state.point
+    if p == int(E.GL_POINT_DISTANCE_ATTENUATION):
+        if not vector:
+            raise invalid_enum("glPointParameter scalar form with GL_POINT_DISTANCE_ATTENUATION")
+        pt.attenuation = tuple(float(np.float32(v)) for v in values[:3])
+        return
+    if p == int(E.GL_POINT_SPRITE_COORD_ORIGIN):
+        raise NotEmulatedError("glPointParameter(GL_POINT_SPRITE_COORD_ORIGIN)",
+                               "point sprites are not emulated")
+    name = _POINT_PARAMETERS.get(p)
+    if name is None:
+        raise invalid_enum(f"point parameter 0x{p:X}")
+    v = float(np.float32(values[0]))
+    if v < 0.0:
+        raise invalid_value(f"negative {name}")
+    setattr(pt, name, v)
+
+
 def line_width(ctx, width) -> None:
     if float(width) <= 0.0:
         raise invalid_value("line width <= 0")

@@ -122,8 +122,8 @@ class Renderer:
         raw = (lt.enabled and self._light_facts(lt), lt.shade_model, per_vertex_material,
                tex_key, fog.enabled and fog.mode, color.alpha_test and color.alpha_func,
                tuple(t.clip_enabled), t.normalize, t.rescale_normal, poly_output, poly_faces,
-               points and (st.point.smooth or 2), filled and st.polygon.stipple, stippled_lines,
-               texgen, palette)
+               points and (st.point.smooth or 2, st.point.attenuated()),
+               filled and st.polygon.stipple, stippled_lines, texgen, palette)
         key = self._keys.get(raw)
         if key is None:
             key = self._build_key(tex_key, per_vertex_material, poly_output, poly_faces, points,
@@ -190,6 +190,8 @@ class Renderer:
             key = replace(key, point_smooth=True)
         elif points:
             key = replace(key, point_snap=True)
+        if points and st.point.attenuated():
+            key = replace(key, point_attenuation=True)
         if filled and st.polygon.stipple:
             key = replace(key, polygon_stipple=True)
         if stippled_lines:
@@ -201,7 +203,8 @@ class Renderer:
         st = self.state
         t = st.transform
         tkey = (t.modelview.serial, t.projection.serial, t.texture.serial, t.clip_serial,
-                st.point.size, t.viewport, st.texture.units[0].gen_serial)
+                st.point.size, st.point.size_min, st.point.size_max, st.point.attenuation,
+                t.viewport, st.texture.units[0].gen_serial)
         if self._uploaded[0] != tkey:
             self._ubo[0].write(uniforms.transform_block(st))
             self._uploaded[0] = tkey

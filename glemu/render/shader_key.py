@@ -64,6 +64,9 @@ class ShaderKey:
     point_snap: bool = False
     #: a GL_POINTS draw with GL_POINT_SMOOTH on (round points, shaders/points.glsl).
     point_smooth: bool = False
+    #: a GL_POINTS draw with a GL_POINT_DISTANCE_ATTENUATION other than (1, 0, 0): the vertex
+    #: stage derives each point's size from its eye distance (section 3.4).
+    point_attenuation: bool = False
     #: a filled-polygon draw with GL_POLYGON_STIPPLE on (ff.frag discards by the pattern).
     polygon_stipple: bool = False
     #: a GL_LINES draw with GL_LINE_STIPPLE on (shaders/line_stipple.geom, ff.frag).
@@ -133,6 +136,8 @@ class ShaderKey:
             d["POINT_SNAP"] = "1"
         if self.point_smooth:
             d["POINT_SMOOTH"] = "1"
+        if self.point_attenuation:
+            d["POINT_ATTENUATION"] = "1"
         if self.matrix_palette:
             d["MATRIX_PALETTE"] = "1"
             d["PALETTE_SIZE"] = str(PALETTE_SIZE)

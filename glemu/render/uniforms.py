@@ -19,7 +19,7 @@ _ZERO4 = (0.0, 0.0, 0.0, 0.0)
 _F4 = struct.Struct("4f")
 _LIGHT = struct.Struct("28f")
 _MATERIAL = struct.Struct("20f")
-TRANSFORM_SIZE = 4 * 64 + 8 * 16 + 2 * 16 + 8 * 16
+TRANSFORM_SIZE = 4 * 64 + 8 * 16 + 2 * 16 + 8 * 16 + 2 * 16
 LIGHTING_SIZE = 16 + 8 * 112 + 2 * 80 + 16 * 48 + 2 * 16
 FRAGMENT_SIZE = 5 * 16 + 8 * 16 + 16
 _STIPPLE = struct.Struct("32I")
@@ -90,11 +90,13 @@ def transform_block(state: GLState) -> bytes:
     nm = glm.mat4(normal_matrix(mv))
     # The factor is read only by GL_RESCALE_NORMAL variants (shader_key.rescale_normal).
     rescale = rescale_factor(mv) if t.rescale_normal else 1.0
-    misc = _F4.pack(rescale, aliased_point_size(state.point.size),
-                    smooth_point_size(state.point.size), 0.0)
+    pt = state.point
+    size = pt.derived_size()
+    misc = _F4.pack(rescale, aliased_point_size(size), smooth_point_size(size), 0.0)
     projection, tail = _transform_parts(state)
+    points = _F4.pack(pt.size, pt.size_min, pt.size_max, 0.0) + _F4.pack(*pt.attenuation, 0.0)
     # glm's to_bytes() is column-major, as GL wants (bytes(m) would be row-major).
-    return b"".join((mv.to_bytes(), projection, nm.to_bytes(), tail[0], misc, tail[1]))
+    return b"".join((mv.to_bytes(), projection, nm.to_bytes(), tail[0], misc, tail[1], points))
 
 
 _parts_cache: list = [None, None, None, None]  # transform state, texture unit, key, parts

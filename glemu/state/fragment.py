@@ -39,10 +39,23 @@ class PolygonStippleState:
 
 @dataclass
 class PointState:
-    """GL_POINT_BIT."""
+    """GL_POINT_BIT, with the point parameters of GL 1.4 (section 3.4)."""
 
     size: float = 1.0
     smooth: bool = False
+    size_min: float = 0.0
+    size_max: float = 255.0  # the top of GL_POINT_SIZE_RANGE
+    fade_threshold: float = 1.0
+    #: GL_POINT_DISTANCE_ATTENUATION (a, b, c): size * sqrt(1 / (a + b d + c d^2))
+    attenuation: tuple[float, float, float] = (1.0, 0.0, 0.0)
+
+    def attenuated(self) -> bool:
+        return self.attenuation != (1.0, 0.0, 0.0)
+
+    def derived_size(self) -> float:
+        """The size clamped to [GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX] (section 3.4; with the
+        attenuation (1, 0, 0) the distance does not matter)."""
+        return min(max(self.size, self.size_min), self.size_max)
 
 
 @dataclass
