@@ -223,7 +223,13 @@ class Context:
             self.compiling.command(fn, name, args)
             if not self.compiling.executes:
                 return None
-        return self.run(name, fn, *args)
+        # (run's body, inline: this is every state command's path)
+        if RECORDER.open:
+            self.flush()
+        try:
+            return fn(self, *args)
+        except GLErrorCode as e:
+            return self.set_error(e.code, name, args, e.detail)
 
     def call_list(self, name: str, fn: Callable, *args: Any) -> Any:
         """:meth:`call` for glCallList / glCallLists: executing, the pending batch is not drawn
