@@ -62,9 +62,7 @@ def test_point_centres_shifted(diff, size):
 
 @pytest.mark.parametrize("size", [1.0, 2.0, 5.0])
 def test_points_viewport_offset(diff, size):
-    """The window position comes from the viewport transform: an odd-origin viewport.  The
-    points stay clear of the viewport's edges: Mesa draws the part of a wide point that lies
-    outside the viewport, the core-profile rasterizer glemu draws with does not."""
+    """The window position comes from the viewport transform: an odd-origin viewport."""
     def scene(gl):
         gl.glViewport(3, 5, 53, 47)
         gl.glMatrixMode(gl.GL_PROJECTION)
@@ -124,3 +122,25 @@ def test_polygon_mode_point(diff, size):
 
     c = diff.compare(scene)
     c.assert_close(max_pixels=0, min_drawn=15 * size * size)
+
+
+@pytest.mark.parametrize("smooth", [False, True], ids=["aliased", "smooth"])
+def test_wide_points_across_the_viewport_edge(diff, smooth):
+    """Section 3.4 clips a point by its vertex only: a wide point near the edge of a viewport
+    smaller than the window also covers the pixels beyond the viewport, as Mesa draws it."""
+    def scene(gl):
+        gl.glViewport(10, 10, 40, 40)
+        gl.glPointSize(5.0)
+        if smooth:
+            gl.glEnable(gl.GL_POINT_SMOOTH)
+            gl.glEnable(gl.GL_BLEND)
+            gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+        gl.glBegin(gl.GL_POINTS)
+        for x, y in ((0.98, 0.0), (-0.97, 0.5), (0.3, 0.99), (-0.99, -0.98)):
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+
+    c = diff.compare(scene)
+    c.assert_close(max_pixels=0, min_drawn=60)
+    outside = c.actual[:, :10, 0].astype(bool).sum()  # left of the viewport
+    assert outside > 0

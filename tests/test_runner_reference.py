@@ -61,12 +61,12 @@ def test_spinning_cube_matches_freeglut(xvfb, frames, events):
     assert differing(actual, expected) == 0
 
 
-# The star field is GL_POINTS of size 2 and the orbit a GL_LINE_LOOP: glemu's core draws 3
-# of the 120 wide points one pixel pair off (or not at all at the window's left edge) and one
-# line-loop pixel differently from Mesa (measured: 7 pixels, the same in every frame, none in
-# the GLUT-driven parts: planet positions, menu colours).  That is core rasterization, not the
-# runner; the bound is that measurement plus nothing.
-ORBITS_CORE_PIXELS = 7
+# The star field is GL_POINTS of size 2 (drawn as Mesa draws them since points get their size
+# from the rasterizer) and the orbit a GL_LINE_LOOP, of which glemu's core draws one pixel
+# differently from Mesa (measured: 1 pixel, the same in every frame, none in the GLUT-driven
+# parts: planet positions, menu colours).  That is core line rasterization, not the runner;
+# the bound is that measurement plus nothing.
+ORBITS_CORE_PIXELS = 1
 
 
 @pytest.mark.parametrize("frames, events", [
@@ -78,7 +78,7 @@ def test_orbits_matches_freeglut(xvfb, frames, events):
     script = DEMOS / "orbits.py"
     expected = reference_frame(xvfb, script, frames, events=events)
     actual = run_script(str(script), frames=frames, events=events)
-    bound = ORBITS_CORE_PIXELS if "Toggle orbits" not in " ".join(events) else 6
+    bound = ORBITS_CORE_PIXELS if "Toggle orbits" not in " ".join(events) else 0
     assert differing(actual, expected) <= bound
 
 

@@ -22,6 +22,7 @@ class PipelineState:
         #: the inputs of the last apply(), while nothing has changed the driver state since
         self._last: tuple | None = None
         raw.glEnable(GL_PROGRAM_POINT_SIZE)
+        self._applied[GL_PROGRAM_POINT_SIZE] = True
 
     def invalidate(self) -> None:
         """Forget what the driver has (after moderngl or another user touched the state)."""
@@ -41,7 +42,7 @@ class PipelineState:
             self._last = None
 
     @staticmethod
-    def _inputs(s: GLState, cull, clip_mask: int, base_mode: int) -> tuple:
+    def _inputs(s: GLState, cull, clip_mask: int, base_mode: int, point_size) -> tuple:
         """Every value apply() reads (keep the two in step): equal inputs, nothing to send."""
         t, d, c, st, sc, p = s.transform, s.depth, s.color, s.stencil, s.scissor, s.polygon
         return (t.viewport, t.depth_range, d.test, d.func, d.mask, c.color_mask, c.blend,
@@ -51,17 +52,21 @@ class PipelineState:
                 st.write_mask, sc.test, sc.box, cull, p.front_face, p.offset_fill,
                 p.offset_line, p.offset_point, p.offset_factor, p.offset_units,
                 (s.line.width, s.line.smooth) if base_mode == 1 else None, s.multisample,
-                clip_mask)
+                clip_mask, point_size)
 
-    def apply(self, s: GLState, *, cull: int | None, clip_mask: int, base_mode: int) -> None:
-        """Send ``s`` for a draw.  ``cull``: the faces to cull (GL enum) or None."""
-        inputs = self._inputs(s, cull, clip_mask, base_mode)
+    def apply(self, s: GLState, *, cull: int | None, clip_mask: int, base_mode: int,
+              point_size: float | None = None) -> None:
+        """Send ``s`` for a draw.  ``cull``: the faces to cull (GL enum) or None.
+        ``point_size``: for a draw of points, their rasterized size, or None when the vertex
+        stage gives each point its own (attenuated points, GL_PROGRAM_POINT_SIZE)."""
+        inputs = self._inputs(s, cull, clip_mask, base_mode, point_size)
         if inputs == self._last:
             return
-        self._apply(s, cull, clip_mask, base_mode)
+        self._apply(s, cull, clip_mask, base_mode, point_size)
         self._last = inputs
 
-    def _apply(self, s: GLState, cull: int | None, clip_mask: int, base_mode: int) -> None:
+    def _apply(self, s: GLState, cull: int | None, clip_mask: int, base_mode: int,
+               point_size: float | None) -> None:
         raw = self.raw
         vp = s.transform.viewport
         self._set("viewport", vp, lambda v: raw.glViewport(*v))
@@ -108,6 +113,14 @@ class PipelineState:
         if base_mode == 1:
             self._set("line_width", s.line.width, raw.glLineWidth)
             self._cap(GL_LINE_SMOOTH, s.line.smooth)
+        if base_mode == 0:
+            # A constant size goes to the rasterizer (glPointSize), as Mesa's fixed-function
+            # points: llvmpipe then draws a wide point's fragments also where they leave the
+            # viewport (section 3.4 clips points by their vertex only); per-vertex sizes make
+            # its draw module turn points into clipped quads, as for Mesa's attenuated points.
+            self._cap(GL_PROGRAM_POINT_SIZE, point_size is None)
+            if point_size is not None:
+                self._set("point_size", point_size, raw.glPointSize)
         self._cap(GL_MULTISAMPLE, s.multisample)
         for i in range(8):
             self._cap(GL_CLIP_DISTANCE0 + i, bool(clip_mask >> i & 1))

@@ -375,7 +375,8 @@ class Renderer:
         cull = _CULL_FOR_KEEP[3 & ~user_cull] if base == P.GL_TRIANGLES and user_cull else None
         _key, prog = self._program(pv_mat, points=base == P.GL_POINTS,
                                    filled=base == P.GL_TRIANGLES, palette=palette)
-        self.pipeline.apply(st, cull=cull, clip_mask=_key.clip_mask, base_mode=base)
+        self.pipeline.apply(st, cull=cull, clip_mask=_key.clip_mask, base_mode=base,
+                            point_size=self._point_size(_key) if base == P.GL_POINTS else None)
         if vertex_first is None:
             source.vao(prog, materials=pv_mat, palette=palette).render(base, vertices=count,
                                                                        first=first)
@@ -383,6 +384,16 @@ class Renderer:
             source.vao(prog, materials=pv_mat, indexed=False, palette=palette).render(
                 base, vertices=count, first=vertex_first)
         self.draw_calls += 1
+
+    def _point_size(self, key: ShaderKey) -> float | None:
+        """The rasterized size of a points draw (uniforms.aliased_point_size /
+        smooth_point_size of the clamped size), None when the vertex stage sizes each point."""
+        if key.point_attenuation:
+            return None
+        pt = self.state.point
+        size = pt.derived_size()
+        return (uniforms.smooth_point_size(size) if key.point_smooth
+                else uniforms.aliased_point_size(size))
 
     def line_stipple_counters(self, vertices: np.ndarray, idx: np.ndarray,
                               resets: np.ndarray | None) -> np.ndarray:
@@ -466,7 +477,8 @@ class Renderer:
             vw, vh = st.transform.viewport[2:]
             n, f = st.transform.depth_range
             prog["u_viewport_scale"].value = (vw / 2.0, vh / 2.0, (f - n) / 2.0, (f + n) / 2.0)
-            self.pipeline.apply(st, cull=None, clip_mask=key.clip_mask, base_mode=base)
+            self.pipeline.apply(st, cull=None, clip_mask=key.clip_mask, base_mode=base,
+                                point_size=self._point_size(key) if output == 2 else None)
             self.poly_stream.vao(prog, materials=pv_mat, edges=True, indexed=False).render(
                 P.GL_TRIANGLES, vertices=len(idx))
             self.draw_calls += 1
