@@ -190,3 +190,22 @@ def test_scalar_attenuation_is_invalid_enum(diff):
     diff.glemu.reset()
     assert _glemu_error("glPointParameterf", (EG.GL_POINT_DISTANCE_ATTENUATION, 1.0)) == \
         EG.GL_INVALID_ENUM
+
+
+def test_attenuated_points_after_other_draws(diff):
+    """Constant-size points, then triangles, then attenuated points: each draw gets its own
+    way of sizing points (the rasterizer's size, or the vertex stage's with
+    GL_PROGRAM_POINT_SIZE), whatever the draw before it used."""
+    def scene(gl):
+        _perspective(gl)
+        gl.glPointSize(12.0)
+        _point(gl, 0.5, 0.5, -2.0)
+        gl.glFlush()
+        gl.glPointParameterfv(gl.GL_POINT_DISTANCE_ATTENUATION, (0.0, 0.0, 1.0))
+        gl.glBegin(gl.GL_TRIANGLES)
+        for x, y in ((-0.3, -0.9), (0.3, -0.9), (0.0, -0.5)):
+            gl.glVertex3f(x, y, -2.0)
+        gl.glEnd()
+        _point(gl, 0.0, 0.0, -3.0)  # 12 / 3 = 4 pixels wide, not 12
+
+    diff.compare(scene).assert_close(max_pixels=0, min_drawn=100)

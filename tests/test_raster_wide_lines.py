@@ -71,3 +71,23 @@ def test_wide_stroke_text(diff96, width, smooth):
 
     c = diff96.compare(scene)
     c.assert_close(max_pixels=0 if smooth else STROKE_ALLOWED[width], min_drawn=int(350 * width))
+
+
+@pytest.mark.parametrize("width", [2.0, 3.0, 5.0])
+def test_wide_lines_across_the_viewport_edge(diff, width):
+    """Lines are clipped in clip coordinates (section 2.12), not to the viewport: near the edge
+    of a viewport smaller than the window a wide line covers pixels beyond it, as Mesa draws
+    it (its draw module widens lines whole unless points need per-vertex sizes)."""
+    def scene(gl):
+        gl.glViewport(10, 10, 40, 40)
+        gl.glLineWidth(width)
+        gl.glBegin(gl.GL_LINES)
+        for a, b in (((-1.2, 0.0), (1.3, 0.3)), ((0.99, -0.9), (0.99, 0.9)),
+                     ((-0.5, 0.995), (0.5, 0.995)), ((-0.99, -0.5), (-0.98, 0.6))):
+            gl.glVertex2f(*a)
+            gl.glVertex2f(*b)
+        gl.glEnd()
+
+    c = diff.compare(scene)
+    c.assert_close(max_pixels=0, min_drawn=150)
+    assert c.actual[:, 50:, 0].astype(bool).sum() > 0  # beyond the viewport's right edge

@@ -52,7 +52,7 @@ class PipelineState:
                 st.write_mask, sc.test, sc.box, cull, p.front_face, p.offset_fill,
                 p.offset_line, p.offset_point, p.offset_factor, p.offset_units,
                 (s.line.width, s.line.smooth) if base_mode == 1 else None, s.multisample,
-                clip_mask, point_size)
+                clip_mask, base_mode == 0, point_size)
 
     def apply(self, s: GLState, *, cull: int | None, clip_mask: int, base_mode: int,
               point_size: float | None = None) -> None:
@@ -113,14 +113,15 @@ class PipelineState:
         if base_mode == 1:
             self._set("line_width", s.line.width, raw.glLineWidth)
             self._cap(GL_LINE_SMOOTH, s.line.smooth)
-        if base_mode == 0:
-            # A constant size goes to the rasterizer (glPointSize), as Mesa's fixed-function
-            # points: llvmpipe then draws a wide point's fragments also where they leave the
-            # viewport (section 3.4 clips points by their vertex only); per-vertex sizes make
-            # its draw module turn points into clipped quads, as for Mesa's attenuated points.
-            self._cap(GL_PROGRAM_POINT_SIZE, point_size is None)
-            if point_size is not None:
-                self._set("point_size", point_size, raw.glPointSize)
+        # A constant point size goes to the rasterizer (glPointSize), as Mesa's fixed-function
+        # points: llvmpipe then draws a wide point's fragments also where they leave the
+        # viewport (section 3.4 clips points by their vertex only).  Per-vertex sizes
+        # (GL_PROGRAM_POINT_SIZE) make its draw module turn points - and wide lines - into
+        # clipped quads, so they are on only for attenuated points (as Mesa's are).
+        program_size = base_mode == 0 and point_size is None
+        self._cap(GL_PROGRAM_POINT_SIZE, program_size)
+        if base_mode == 0 and point_size is not None:
+            self._set("point_size", point_size, raw.glPointSize)
         self._cap(GL_MULTISAMPLE, s.multisample)
         for i in range(8):
             self._cap(GL_CLIP_DISTANCE0 + i, bool(clip_mask >> i & 1))
