@@ -239,3 +239,99 @@ def test_env_and_level_queries(both):
     for a, e in zip(actual, expected):
         np.testing.assert_allclose(np.asarray(a, np.float64), np.asarray(e, np.float64),
                                    rtol=1e-6)
+
+
+_GET_IMG = np.array([[[10, 100, 200, 250], [0, 255, 128, 1], [9, 8, 7, 6]],
+                     [[77, 33, 44, 55], [200, 100, 50, 25], [1, 2, 3, 4]]], np.uint8)
+
+
+@pytest.mark.parametrize("internal", ["GL_RGBA", "GL_RGB", "GL_LUMINANCE", "GL_LUMINANCE_ALPHA",
+                                      "GL_ALPHA", "GL_INTENSITY"])
+def test_get_tex_image_matches_mesa(diff, internal):
+    """glGetTexImage (section 6.1.4) of each base format, read back in every colour format and
+    the unsigned-byte, -short, -int and float types, 2D and 1D, with PyOpenGL's return types
+    and shapes (bytes for unsigned bytes, arrays (width[, height][, components]) else)."""
+    formats = ("GL_RGBA", "GL_RGB", "GL_BGRA", "GL_BGR", "GL_RED", "GL_GREEN", "GL_BLUE",
+               "GL_ALPHA", "GL_LUMINANCE", "GL_LUMINANCE_ALPHA")
+    types = ("GL_UNSIGNED_BYTE", "GL_UNSIGNED_SHORT", "GL_UNSIGNED_INT", "GL_FLOAT")
+
+    def read_all(gl):
+        out = []  # (format, type, data)
+        for target, upload in (
+                (gl.GL_TEXTURE_2D, lambda: gl.glTexImage2D(
+                    gl.GL_TEXTURE_2D, 0, getattr(gl, internal), 3, 2, 0, gl.GL_RGBA,
+                    gl.GL_UNSIGNED_BYTE, _GET_IMG)),
+                (gl.GL_TEXTURE_1D, lambda: gl.glTexImage1D(
+                    gl.GL_TEXTURE_1D, 0, getattr(gl, internal), 3, 0, gl.GL_RGBA,
+                    gl.GL_UNSIGNED_BYTE, _GET_IMG[0]))):
+            tex = gl.glGenTextures(1)
+            gl.glBindTexture(target, tex)
+            upload()
+            for f in formats:
+                for t in types:
+                    out.append((f, t, gl.glGetTexImage(target, 0, getattr(gl, f),
+                                                       getattr(gl, t))))
+            gl.glBindTexture(target, 0)
+            gl.glDeleteTextures([tex])
+        out.append(("pack alignment", None, int(gl.glGetIntegerv(gl.GL_PACK_ALIGNMENT))))
+        return out
+
+    diff.mesa.make_current()
+    expected = read_all(PGL)
+    diff.glemu.reset()
+    actual = read_all(EG)
+    assert len(actual) == len(expected)
+    for (f, t, a), (_f, _t, e) in zip(actual, expected):
+        assert type(a) is type(e)
+        if isinstance(e, (bytes, int)):
+            assert a == e
+        elif f in ("GL_LUMINANCE", "GL_LUMINANCE_ALPHA") and t == "GL_UNSIGNED_INT":
+            # Mesa packs these through float32 (x / 255 * 2^32 rounded to 24 bits, and 1.0
+            # overflowing to 0); glemu converts exactly, c * (2^32 - 1) / 255 (section 4.3.2).
+            assert a.shape == e.shape and a.dtype == e.dtype
+            exact = a.astype(np.float64)
+            assert np.all(exact % 16843009 == 0)
+            mesa = e.astype(np.float64)
+            close = np.abs(mesa - exact) <= 2.0 ** 32 * 2.0 ** -23
+            assert np.all(close | ((exact == 4294967295) & (mesa == 0)))
+        else:
+            assert a.shape == e.shape and a.dtype == e.dtype
+            np.testing.assert_array_equal(a, e)
+
+
+def test_get_tex_image_of_generated_mipmap_levels(diff):
+    """Levels GL_GENERATE_MIPMAP made (on the GPU, as Mesa makes them) read back as Mesa's."""
+    def read(gl):
+        tex = gl.glGenTextures(1)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_GENERATE_MIPMAP, gl.GL_TRUE)
+        img = (np.indices((8, 8)).sum(axis=0) * 17 % 256).astype(np.uint8)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 8, 8, 0, gl.GL_LUMINANCE,
+                        gl.GL_UNSIGNED_BYTE, img)
+        out = [gl.glGetTexImage(gl.GL_TEXTURE_2D, level, gl.GL_RGB, gl.GL_UNSIGNED_BYTE)
+               for level in range(4)]
+        gl.glDeleteTextures([tex])
+        return out
+
+    diff.mesa.make_current()
+    expected = read(PGL)
+    diff.glemu.reset()
+    assert read(EG) == expected
+
+
+GET_CASES = [
+    ("glGetTexImage", (0x1234, 0, G.GL_RGBA, G.GL_UNSIGNED_BYTE, D4)),
+    ("glGetTexImage", (T2, -1, G.GL_RGBA, G.GL_UNSIGNED_BYTE, D4)),
+    ("glGetTexImage", (T2, 0, 0x1234, G.GL_UNSIGNED_BYTE, D4)),
+    ("glGetTexImage", (T2, 0, G.GL_RGBA, 0x1234, D4)),
+    ("glGetTexImage", (T2, 0, G.GL_DEPTH_COMPONENT, G.GL_FLOAT, D4)),
+]
+
+
+@pytest.mark.parametrize("name,args", GET_CASES, ids=[f"{n}-{i}" for i, (n, _a) in
+                                                      enumerate(GET_CASES)])
+def test_get_tex_image_errors_match_mesa(both, name, args):
+    both.mesa.make_current()
+    expected = _mesa_error(name, args)
+    both.glemu.make_current()
+    assert _glemu_error(name, args[:4]) == expected

@@ -147,6 +147,28 @@ def glCopyTexSubImage1D(target, level, xoffset, x, y, width):
                        _int(level), _int(xoffset), 0, _int(x), _int(y), _int(width), 1, 1)
 
 
+def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
+    """PyOpenGL's glGetTexImage: tightly packed (it sets GL_PACK_ALIGNMENT to 1, and so does
+    this); unsigned bytes as ``bytes``, other types as an array shaped (width[, height]
+    [, components]) - the buffer read with the axes named the other way round, as glReadPixels
+    returns it."""
+    ctx = _ctx()
+    data = ctx.call("glGetTexImage", TX.get_tex_image, target, level, format, type,
+                    compiled=False)
+    PX.store(ctx).pack_alignment = 1
+    if data is None:
+        return None
+    if int(type) == int(E.GL_UNSIGNED_BYTE) and outputType is bytes and array is None:
+        return data.tobytes()
+    h, w, comps = data.shape
+    shape = (w,) if int(target) == int(E.GL_TEXTURE_1D) else (w, h)
+    out = data.reshape(shape + ((comps,) if comps > 1 else ()))
+    if array is not None:
+        np.copyto(np.asarray(array).reshape(out.shape), out)
+        return array
+    return out
+
+
 def glCopyTexImage2D(target, level, internalformat, x, y, width, height, border):
     return _ctx().call("glCopyTexImage2D", TX.copy_tex_image_2d, int(target), _int(level),
                        int(internalformat), _int(x), _int(y), _int(width), _int(height),

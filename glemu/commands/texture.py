@@ -380,6 +380,62 @@ def generate_mipmaps(tex: TextureObject) -> None:
         tex.levels[level] = TextureImage(w, h, img.internal_format, img.base, None, 0)
 
 
+# -- glGetTexImage (section 6.1.4) ---------------------------------------------------------------
+_GET_COMPONENTS = {int(E.GL_RGBA): [0, 1, 2, 3], int(E.GL_RGB): [0, 1, 2],
+                   int(E.GL_BGRA): [2, 1, 0, 3], int(E.GL_BGR): [2, 1, 0], int(E.GL_RED): [0],
+                   int(E.GL_GREEN): [1], int(E.GL_BLUE): [2], int(E.GL_ALPHA): [3],
+                   int(E.GL_LUMINANCE): [0], int(E.GL_LUMINANCE_ALPHA): [0, 3]}
+#: unsigned types: the 8-bit texel times the factor that maps 255 to the type's maximum
+_GET_TYPES = {int(E.GL_UNSIGNED_BYTE): (np.uint8, 1), int(E.GL_UNSIGNED_SHORT): (np.uint16, 257),
+              int(E.GL_UNSIGNED_INT): (np.uint32, 16843009), int(E.GL_FLOAT): (np.float32, None)}
+
+
+def get_tex_image(ctx, target, level, fmt, gltype) -> np.ndarray | None:
+    """glGetTexImage: the level's texels as (height, width, components), rows bottom-up; None
+    when the level has no image.  The texels are first given the components of Table 6.1
+    (luminance and intensity in R with G = B = 0, alpha 1 where the base format has none),
+    then the format selects from them - GL_LUMINANCE takes R, as Mesa reads it - and
+    unsigned types scale 255 to their maximum, GL_FLOAT multiplies by 1/255."""
+    t = int(target)
+    if t not in _TARGETS:
+        if t in _OTHER_TARGETS or _is_cube_face(t):
+            raise NotEmulatedError("glGetTexImage of cube-map and 3D textures")
+        raise invalid_enum(f"glGetTexImage target 0x{t:X}")
+    level = int(level)
+    if level < 0 or level >= MAX_LEVELS:
+        raise invalid_value(f"texture level {level}")
+    f, ty = int(fmt), int(gltype)
+    if f not in _GET_COMPONENTS:
+        if f in (int(E.GL_DEPTH_COMPONENT), int(E.GL_STENCIL_INDEX), int(E.GL_COLOR_INDEX)):
+            raise invalid_operation(f"glGetTexImage format 0x{f:X} of a colour texture")
+        raise invalid_enum(f"glGetTexImage format 0x{f:X}")
+    if ty not in _GET_TYPES:
+        if ty in PX.TYPES or ty in PX.PACKED_TYPES:
+            raise NotEmulatedError(f"glGetTexImage of type 0x{ty:X}",
+                                   "GL_UNSIGNED_BYTE, _SHORT, _INT and GL_FLOAT are emulated")
+        raise invalid_enum(f"glGetTexImage type 0x{ty:X}")
+    tex = bound(ctx, t)
+    img = tex.levels.get(level)
+    if img is None or img.width == 0 or img.height == 0:
+        return None
+    texels = img.texels
+    if texels is None:  # made by GL_GENERATE_MIPMAP on the GPU: read it back from there
+        gpu = ctx.renderer.textures.sync(tex)
+        data = gpu.read(level=level - tex.base_level)
+        texels = np.frombuffer(data, np.uint8).reshape(img.height, img.width, 4)
+    rebased = np.array(texels, dtype=np.uint8)
+    if img.base in (LUMINANCE, LUMINANCE_ALPHA, INTENSITY):
+        rebased[..., 1:3] = 0
+    if img.base == INTENSITY:
+        rebased[..., 3] = 255
+    data = rebased[..., _GET_COMPONENTS[f]]
+    dtype, factor = _GET_TYPES[ty]
+    if factor is None:
+        # Mesa multiplies by the float reciprocal (not a correctly rounded division)
+        return data.astype(np.float32) * np.float32(1.0 / 255.0)
+    return data.astype(dtype) * dtype(factor)
+
+
 # -- parameters (section 3.8.4) --------------------------------------------------------------------
 _P = {int(getattr(E, n)): n for n in (
     "GL_TEXTURE_MIN_FILTER", "GL_TEXTURE_MAG_FILTER", "GL_TEXTURE_WRAP_S", "GL_TEXTURE_WRAP_T",
