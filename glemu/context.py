@@ -264,12 +264,18 @@ class Context:
         work on window coordinates computed from one modelview), for batches above
         PALETTE_BATCH_MAX_VERTICES vertices, or with the palette full."""
         rec = RECORDER
-        if not rec.open or rec.active or self.compiling is not None:
+        if not rec.open or self.state.transform.matrix_mode != GL_MODELVIEW:
+            return False
+        return self._batch_can_grow(rec)
+
+    def _batch_can_grow(self, rec) -> bool:
+        """What a modelview command and compiled geometry both need to join the pending batch:
+        not inside glBegin/glEnd, not compiling, no selection / feedback, no line stipple or
+        non-fill polygon mode, room in the batch and in its palette."""
+        if rec.active or self.compiling is not None or self.renderer.capture is not None:
             return False
         st = self.state
-        if (st.transform.matrix_mode != GL_MODELVIEW or self.renderer.capture is not None
-                or st.line.stipple or st.polygon.mode_front != GL_FILL
-                or st.polygon.mode_back != GL_FILL):
+        if st.line.stipple or st.polygon.mode_front != GL_FILL or st.polygon.mode_back != GL_FILL:
             return False
         return (len(rec.verts) <= REC_STRIDE * PALETTE_BATCH_MAX_VERTICES
                 and len(rec.mv_events) + 2 <= self.renderer.palette_size)
@@ -489,18 +495,12 @@ class Context:
         the matrix mode, per-vertex materials in the item, more than DL.JOIN_MAX_VERTICES
         vertices in it, or the batch already over PALETTE_BATCH_MAX_VERTICES)."""
         rec = RECORDER
-        if rec.active or self.compiling is not None or self.renderer.capture is not None:
-            return False
-        st = self.state
-        if (st.line.stipple or st.polygon.mode_front != GL_FILL
-                or st.polygon.mode_back != GL_FILL):
-            return False
-        if (len(rec.verts) > REC_STRIDE * PALETTE_BATCH_MAX_VERTICES
-                or len(rec.mv_events) + 2 > self.renderer.palette_size):
+        if not self._batch_can_grow(rec):
             return False
         joinable = DL.joinable_geometry(item)
         if joinable is None:
             return False
+        st = self.state
         if not rec.open:
             cur = st.current
             rec.open_batch(cur.normal, cur.color, cur.texcoord, cur.edge_flag)

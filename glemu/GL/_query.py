@@ -214,11 +214,16 @@ def glReadPixels(x, y, width, height, format, type, array=None):
         ps.pack_skip_images, ps.pack_image_height, ps.pack_alignment = 0, 0, 1
     if int(type) == int(E.GL_UNSIGNED_BYTE) and array is None:
         return data.tobytes()
-    # PyOpenGL returns non-byte reads shaped (width, height[, components]): the raw buffer
-    # reinterpreted with the first two axes named the other way round.
+    return pyopengl_pixels(data, (int(width), int(height)), array)
+
+
+def pyopengl_pixels(data: np.ndarray, dims: tuple, array=None):
+    """A (rows, columns, components) read as PyOpenGL returns non-byte reads: shaped
+    ``dims`` + (components,) - (width, height) for images, (width,) for 1D textures - the raw
+    buffer reinterpreted with the axes named the other way round; copied into ``array`` when
+    the caller passed one."""
     comps = data.shape[2]
-    out = data.reshape(int(width), int(height), comps) if comps > 1 else data.reshape(
-        int(width), int(height))
+    out = data.reshape(dims + ((comps,) if comps > 1 else ()))
     if array is not None:
         np.copyto(np.asarray(array).reshape(out.shape), out)
         return array

@@ -8,6 +8,7 @@ from glemu import _enums as E
 from glemu.commands import pixels as PX
 from glemu.commands import texture as TX
 from glemu.GL._immediate import _ctx
+from glemu.GL._query import pyopengl_pixels
 
 _INT_PNAMES_AS_COLOR = {int(E.GL_TEXTURE_BORDER_COLOR), int(E.GL_TEXTURE_ENV_COLOR)}
 
@@ -160,13 +161,8 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
         return None
     if int(type) == int(E.GL_UNSIGNED_BYTE) and outputType is bytes and array is None:
         return data.tobytes()
-    h, w, comps = data.shape
-    shape = (w,) if int(target) == int(E.GL_TEXTURE_1D) else (w, h)
-    out = data.reshape(shape + ((comps,) if comps > 1 else ()))
-    if array is not None:
-        np.copyto(np.asarray(array).reshape(out.shape), out)
-        return array
-    return out
+    h, w = data.shape[:2]
+    return pyopengl_pixels(data, (w,) if int(target) == int(E.GL_TEXTURE_1D) else (w, h), array)
 
 
 def glCopyTexImage2D(target, level, internalformat, x, y, width, height, border):
