@@ -29,6 +29,7 @@ from glemu.render.renderer import Renderer
 from glemu.state import GLState, next_serial
 from glemu.state.lighting import Material
 from glemu.state.pixels import PixelStoreState
+from glemu.state.texture import object_key
 
 GL_NO_ERROR = 0
 GL_INVALID_OPERATION = 0x0502
@@ -530,11 +531,9 @@ class Context:
 
     # -- textures ----------------------------------------------------------------------------------
     def textures_get(self, name: int, target: int = 0x0DE1):
-        """The texture object a binding ``name`` of ``target`` (GL_TEXTURE_2D or _1D) names;
-        each target's object 0 is its own (kept at key -1 for GL_TEXTURE_1D)."""
-        if name == 0 and target == 0x0DE0:
-            return self.textures.get(-1)
-        return self.textures.get(name)
+        """The texture object a binding ``name`` of ``target`` (GL_TEXTURE_2D or _1D) names
+        (each target's object 0 is its own: state.texture.object_key)."""
+        return self.textures.get(object_key(target, name))
 
     # -- reading the frame -------------------------------------------------------------------------
     def read_pixels(self) -> np.ndarray:

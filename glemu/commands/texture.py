@@ -18,7 +18,7 @@ from glemu.commands import pixels as PX
 from glemu.commands.errors import check_enum, invalid_enum, invalid_operation, invalid_value
 from glemu.error import NotEmulatedError
 from glemu.state import next_serial
-from glemu.state.texture import TextureImage, TextureObject
+from glemu.state.texture import TextureImage, TextureObject, object_key
 
 GL_TEXTURE_1D, GL_TEXTURE_2D = int(E.GL_TEXTURE_1D), int(E.GL_TEXTURE_2D)
 GL_PROXY_TEXTURE_2D = int(E.GL_PROXY_TEXTURE_2D)
@@ -76,14 +76,9 @@ def _object(ctx, name: int) -> TextureObject | None:
     return ctx.textures.get(int(name))
 
 
-#: Where ctx.textures keeps texture object 0 of GL_TEXTURE_1D (that of GL_TEXTURE_2D is at 0):
-#: each target has its own default object (section 3.8.12).
-DEFAULT_1D_KEY = -1
-
-
 def default_object(ctx, target: int = GL_TEXTURE_2D) -> TextureObject:
     """Texture object 0 of ``target``: it exists from the start and may hold images."""
-    key = DEFAULT_1D_KEY if target == GL_TEXTURE_1D else 0
+    key = object_key(target, 0)
     tex = ctx.textures.get(key)
     if tex is None:
         tex = ctx.textures[key] = TextureObject(0, target)

@@ -9,6 +9,15 @@ import numpy as np
 GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT, GL_MODULATE = 0x2702, 0x2601, 0x2901, 0x2100
 GL_LUMINANCE = 0x1909
 GL_EYE_LINEAR = 0x2400
+GL_TEXTURE_1D = 0x0DE0
+#: Where a context's texture objects keep object 0 of GL_TEXTURE_1D (that of GL_TEXTURE_2D is at
+#: name 0): each target has its own default object (section 3.8.12).
+DEFAULT_1D_KEY = -1
+
+
+def object_key(target: int, name: int) -> int:
+    """The key of the texture object a binding ``name`` of ``target`` refers to."""
+    return DEFAULT_1D_KEY if name == 0 and target == GL_TEXTURE_1D else name
 
 
 @dataclass
