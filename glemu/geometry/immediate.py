@@ -251,7 +251,8 @@ class ImmediateRecorder:
         return bool(self.edge_val[-1]) if self.edge_idx else self.base_edge
 
     # -- flush ------------------------------------------------------------------------------
-    def take(self, front_material, back_material, quad_split=None, fill_normal=None):
+    def take(self, front_material, back_material, quad_split=None, fill_normal=None,
+             reset: bool = True):
         """Build the batch's arrays and reset.  Returns (vertices, materials or None, segments,
         material events, palette or None): segments is a list of (base mode, indices, polygon
         edge flags or None); the material events are for the caller to apply to the material
@@ -297,7 +298,8 @@ class ImmediateRecorder:
             builder.add(mode, count, first, edge_flags, along_02=along)
         segments = builder.segments
         events = list(self.material_events)
-        self.reset()
+        if reset:
+            self.reset()
         return vertices, materials, segments, events, palette
 
     def _palette(self, n: int):
