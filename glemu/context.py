@@ -39,9 +39,6 @@ GL_FILL = 0x1B02
 #: (:meth:`Context.join_geometry`) joins a pending batch of at most this many vertices; larger
 #: batches are drawn first.
 PALETTE_BATCH_MAX_VERTICES = 16384
-#: A drawn batch of at least this many vertices is flushed to the driver before the recorder's
-#: lists are emptied (Context._draw_batch).
-OVERLAP_MIN_VERTICES = 16384
 
 #: The one immediate-mode recorder: glVertex & co. append to it, the current context drains it.
 RECORDER = ImmediateRecorder()
@@ -354,11 +351,10 @@ class Context:
         vertices, materials, segments, mat_events, palette = rec.take(
             lt.materials[0], lt.materials[1], quad_split=self.renderer.mesa_quad_split,
             fill_normal=fill_normal, reset=False)
+        # The renderer hands a large draw to the driver at once (FLUSH_MIN_VERTICES in
+        # render/renderer.py): emptying the recorder's lists (a decref per recorded float)
+        # only after the draw overlaps with llvmpipe rasterizing it.
         self.renderer.draw_dynamic(vertices, materials, segments, palette=palette)
-        if len(vertices) >= OVERLAP_MIN_VERTICES:
-            # llvmpipe rasterizes on its own threads once the scene is flushed: emptying the
-            # recorder's lists (a decref per recorded float) then overlaps with it
-            self.raw.glFlush()
         self._apply_material_events(mat_events)
         self._sync_current_from_recorder(last)
         rec.reset()

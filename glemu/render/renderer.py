@@ -37,6 +37,12 @@ GL_TEXTURE_1D, GL_TEXTURE_2D = 0x0DE0, 0x0DE1
 GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
 GL_FRONT, GL_BACK, GL_FRONT_AND_BACK, GL_CCW = 0x0404, 0x0405, 0x0408, 0x0901
 _FACE_BITS = {GL_FRONT: 1, GL_BACK: 2, GL_FRONT_AND_BACK: 3}
+#: A draw of at least this many vertices is flushed to the driver at once (glFlush): llvmpipe
+#: rasterizes a flushed scene on its own threads while this thread goes on - shading the next
+#: draw's vertices (its vertex stage runs in the draw call), or Python's own work - instead
+#: of the whole frame's rasterization waiting for the end of the frame.  Smaller draws are
+#: left to share a scene: a flush costs the driver a scene of its own.
+FLUSH_MIN_VERTICES = 4096
 _CULL_FOR_KEEP = {3: None, 1: GL_BACK, 2: GL_FRONT}
 
 
@@ -45,6 +51,7 @@ class Renderer:
         self.mgl = mgl
         self.state = state
         self.programs = program_cache(mgl)
+        self.raw = raw
         self.pipeline = PipelineState(raw)
         self.textures = TextureManager(mgl, raw._get)
         self.stream = StreamSource(mgl)
@@ -384,6 +391,8 @@ class Renderer:
             source.vao(prog, materials=pv_mat, indexed=False, palette=palette).render(
                 base, vertices=count, first=vertex_first)
         self.draw_calls += 1
+        if count >= FLUSH_MIN_VERTICES:
+            self.raw.glFlush()
 
     def _point_size(self, key: ShaderKey) -> float | None:
         """The rasterized size of a points draw (uniforms.aliased_point_size /
