@@ -154,9 +154,6 @@ def _read_pixels(ctx, x, y, w, h, fmt, gltype):
     return fb.read(int(x), int(y), int(w), int(h), f, t, _READ_TYPES[t], _READ_FORMATS[f])
 
 
-_COMPONENTS = {int(E.GL_RGBA): [0, 1, 2, 3], int(E.GL_RGB): [0, 1, 2],
-               int(E.GL_BGRA): [2, 1, 0, 3], int(E.GL_BGR): [2, 1, 0], int(E.GL_RED): [0],
-               int(E.GL_GREEN): [1], int(E.GL_BLUE): [2], int(E.GL_ALPHA): [3]}
 
 
 def _read_transferred(ctx, x, y, w, h, f, t):
@@ -168,8 +165,8 @@ def _read_transferred(ctx, x, y, w, h, f, t):
     rgba = ctx.framebuffer.read(x, y, w, h, int(E.GL_RGBA), int(E.GL_FLOAT), np.float32, 4)
     # Mesa leaves the values of float reads unclamped.
     rgba = PX.apply_transfer(ctx, rgba, clamp=t != int(E.GL_FLOAT))
-    if f in _COMPONENTS:
-        out = rgba[..., _COMPONENTS[f]]
+    if f in PX.RGBA_COMPONENTS:
+        out = rgba[..., PX.RGBA_COMPONENTS[f]]
     else:
         # Mesa clamps the components it sums (also for float reads).
         rgb = np.clip(rgba[..., :3], np.float32(0.0), np.float32(1.0))

@@ -69,6 +69,13 @@ def store_value(ctx, pname: int):
     return None if name is None else getattr(store(ctx), name)
 
 
+#: The RGBA components each colour format packs, in order (sections 4.3.2, 6.1.4); the
+#: luminance formats are not selections (glReadPixels sums, glGetTexImage takes R).
+RGBA_COMPONENTS = {int(E.GL_RGBA): [0, 1, 2, 3], int(E.GL_RGB): [0, 1, 2],
+                   int(E.GL_BGRA): [2, 1, 0, 3], int(E.GL_BGR): [2, 1, 0], int(E.GL_RED): [0],
+                   int(E.GL_GREEN): [1], int(E.GL_BLUE): [2], int(E.GL_ALPHA): [3]}
+
+
 # -- unpacking (section 3.6.4, "Unpacking") -------------------------------------------------------
 TYPES = {int(E.GL_UNSIGNED_BYTE): np.uint8, int(E.GL_BYTE): np.int8,
          int(E.GL_UNSIGNED_SHORT): np.uint16, int(E.GL_SHORT): np.int16,

@@ -376,9 +376,7 @@ def generate_mipmaps(tex: TextureObject) -> None:
 
 
 # -- glGetTexImage (section 6.1.4) ---------------------------------------------------------------
-_GET_COMPONENTS = {int(E.GL_RGBA): [0, 1, 2, 3], int(E.GL_RGB): [0, 1, 2],
-                   int(E.GL_BGRA): [2, 1, 0, 3], int(E.GL_BGR): [2, 1, 0], int(E.GL_RED): [0],
-                   int(E.GL_GREEN): [1], int(E.GL_BLUE): [2], int(E.GL_ALPHA): [3],
+_GET_COMPONENTS = {**PX.RGBA_COMPONENTS,
                    int(E.GL_LUMINANCE): [0], int(E.GL_LUMINANCE_ALPHA): [0, 3]}
 #: unsigned types: the 8-bit texel times the factor that maps 255 to the type's maximum
 _GET_TYPES = {int(E.GL_UNSIGNED_BYTE): (np.uint8, 1), int(E.GL_UNSIGNED_SHORT): (np.uint16, 257),

@@ -21,8 +21,6 @@ class PipelineState:
         self._applied: dict = {}
         #: the inputs of the last apply(), while nothing has changed the driver state since
         self._last: tuple | None = None
-        raw.glEnable(GL_PROGRAM_POINT_SIZE)
-        self._applied[GL_PROGRAM_POINT_SIZE] = True
 
     def invalidate(self) -> None:
         """Forget what the driver has (after moderngl or another user touched the state)."""

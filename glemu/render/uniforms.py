@@ -94,28 +94,30 @@ def transform_block(state: GLState) -> bytes:
     size = pt.derived_size()
     misc = _F4.pack(rescale, aliased_point_size(size), smooth_point_size(size), 0.0)
     projection, tail = _transform_parts(state)
-    points = _F4.pack(pt.size, pt.size_min, pt.size_max, 0.0) + _F4.pack(*pt.attenuation, 0.0)
     # glm's to_bytes() is column-major, as GL wants (bytes(m) would be row-major).
-    return b"".join((mv.to_bytes(), projection, nm.to_bytes(), tail[0], misc, tail[1], points))
+    return b"".join((mv.to_bytes(), projection, nm.to_bytes(), tail[0], misc, tail[1]))
 
 
 _parts_cache: list = [None, None, None, None]  # transform state, texture unit, key, parts
 
 
 def _transform_parts(state: GLState):
-    """(projection bytes, (texture matrix + clip planes, viewport + texgen planes)) of the
-    Transform block, rebuilt when one of them changed."""
+    """(projection bytes, (texture matrix + clip planes, viewport + texgen planes + point
+    parameters)) of the Transform block, rebuilt when one of them changed."""
     t = state.transform
     unit = state.texture.units[0]
-    key = (t.projection.serial, t.texture.serial, t.clip_serial, t.viewport, unit.gen_serial)
+    pt = state.point
+    key = (t.projection.serial, t.texture.serial, t.clip_serial, t.viewport, unit.gen_serial,
+           pt.size, pt.size_min, pt.size_max, pt.attenuation)
     c = _parts_cache
     if c[0] is t and c[1] is unit and c[2] == key:
         return c[3]
     texgen = b"".join(_F4.pack(*p) for p in (*unit.object_planes, *unit.eye_planes))
     vx, vy, vw, vh = t.viewport
     viewport = _F4.pack(vx + vw / 2.0, vy + vh / 2.0, vw / 2.0, vh / 2.0)
+    points = _F4.pack(pt.size, pt.size_min, pt.size_max, 0.0) + _F4.pack(*pt.attenuation, 0.0)
     parts = (t.projection.top.to_bytes(),
-             (t.texture.top.to_bytes() + _plane_bytes(t), viewport + texgen))
+             (t.texture.top.to_bytes() + _plane_bytes(t), viewport + texgen + points))
     c[:] = [t, unit, key, parts]
     return parts
 
