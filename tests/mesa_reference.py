@@ -28,6 +28,18 @@ from OpenGL.raw.GL.VERSION import GL_1_0 as _raw  # no per-call error checks
 __all__ = ["MesaReference", "MesaUnavailable", "issue_primitives", "parse_feedback"]
 
 
+def _tell_pyopengl(what: str, context) -> None:
+    """PyOpenGL 4 checks errors per context (through GL_KHR_debug callbacks where the context
+    has them) and must be told of every context switch made behind its back, as these raw
+    eglMakeCurrent calls are: OpenGL.dispatch.make_current / forget_context.  PyOpenGL 3.1 has
+    no such module and needs nothing."""
+    try:
+        from OpenGL import dispatch
+    except ImportError:
+        return
+    getattr(dispatch, what)(context)
+
+
 class MesaUnavailable(RuntimeError):
     """No EGL/OpenGL context could be made (no Mesa, wrong PyOpenGL platform, ...)."""
 
@@ -38,7 +50,10 @@ class MesaReference:
     def __init__(self, width: int = 64, height: int = 64):
         import OpenGL.platform
 
-        if "EGL" not in type(OpenGL.platform.PLATFORM).__name__:
+        # PyOpenGL 3.1 has one platform class per context API (EGLPlatform); 4.0 has one
+        # LinuxPlatform that finds at run time whether EGL or GLX owns the current context.
+        platform = OpenGL.platform.PLATFORM
+        if "EGL" not in type(platform).__name__ and getattr(platform, "EGL", None) is None:
             raise MesaUnavailable("PyOpenGL was imported with a non-EGL platform; import "
                                   "mesa_reference (or set PYOPENGL_PLATFORM=egl) first")
         self.width, self.height = int(width), int(height)
@@ -84,18 +99,22 @@ class MesaReference:
         if not EGL.eglMakeCurrent(self._display, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE,
                                   self._context):
             raise MesaUnavailable("eglMakeCurrent failed")
+        _tell_pyopengl("make_current", self._context)
 
     def release(self) -> None:
         """Make no EGL context current on this thread.  glvnd refuses to make a GLX context
         current while an EGL one is (BadAccess), so release before e.g. glutCreateWindow."""
         EGL.eglMakeCurrent(self._display, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE,
                            EGL.EGL_NO_CONTEXT)
+        _tell_pyopengl("make_current", None)
 
     def close(self) -> None:
         if self._context is not None:
             EGL.eglMakeCurrent(self._display, EGL.EGL_NO_SURFACE, EGL.EGL_NO_SURFACE,
                                EGL.EGL_NO_CONTEXT)
+            _tell_pyopengl("make_current", None)
             EGL.eglDestroyContext(self._display, self._context)
+            _tell_pyopengl("forget_context", self._context)
             self._context = None
 
     def __enter__(self) -> MesaReference:

@@ -498,7 +498,7 @@ def test_quadric_object_errors(diff):
     diff.mesa.make_current()
     pq = PGLU.gluNewQuadric()
     with pytest.raises(ValueError):  # PyOpenGL refuses the same
-        PGLU.gluQuadricCallback(pq.contents, PGLU.GLU_TESS_BEGIN, lambda c: None)
+        PGLU.gluQuadricCallback(getattr(pq, "contents", pq), PGLU.GLU_TESS_BEGIN, lambda c: None)
     PGLU.gluDeleteQuadric(pq)
     glu.gluDeleteQuadric(q)
     with pytest.raises(GLUError):
