@@ -261,8 +261,8 @@ class Context:
         when it was specified (section 2.11), from a palette of matrices (shaders/ff.vert).
 
         Not while compiling a list, in selection / feedback mode, for the projection and
-        texture stacks, with line stipple or a polygon mode other than GL_FILL (their passes
-        work on window coordinates computed from one modelview), for batches above
+        texture stacks, with line stipple, polygon smooth or a polygon mode other than GL_FILL
+        (their passes work on window coordinates computed from one modelview), for batches above
         PALETTE_BATCH_MAX_VERTICES vertices, or with the palette full."""
         rec = RECORDER
         if not rec.open or self.state.transform.matrix_mode != GL_MODELVIEW:
@@ -272,11 +272,12 @@ class Context:
     def _batch_can_grow(self, rec) -> bool:
         """What a modelview command and compiled geometry both need to join the pending batch:
         not inside glBegin/glEnd, not compiling, no selection / feedback, no line stipple or
-        non-fill polygon mode, room in the batch and in its palette."""
+        non-fill polygon mode or polygon smooth, room in the batch and in its palette."""
         if rec.active or self.compiling is not None or self.renderer.capture is not None:
             return False
         st = self.state
-        if st.line.stipple or st.polygon.mode_front != GL_FILL or st.polygon.mode_back != GL_FILL:
+        p = st.polygon
+        if st.line.stipple or p.mode_front != GL_FILL or p.mode_back != GL_FILL or p.smooth:
             return False
         return (len(rec.verts) <= REC_STRIDE * PALETTE_BATCH_MAX_VERTICES
                 and len(rec.mv_events) + 2 <= self.renderer.palette_size)

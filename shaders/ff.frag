@@ -1,5 +1,6 @@
 // Fragment stage: face selection for two-sided lighting, per-fragment lighting (GL_PHONG_WIN),
-// polygon stipple (3.5.5), texture environment (section 3.8.13), colour sum (3.9), fog (3.10), alpha test (4.1.4).
+// polygon antialiasing (3.5.6), polygon stipple (3.5.5), texture environment (section 3.8.13),
+// colour sum (3.9), fog (3.10), alpha test (4.1.4).
 #if defined(TEX_CLAMP) && (TEX_CLAMP & 4) != 0
 #extension GL_ARB_texture_query_lod : enable
 #endif
@@ -82,6 +83,48 @@ bool glemu_line_stipple_on() {
         on = glemu_stipple_bit(int(t) - 1) && glemu_stipple_bit(int(t));
     }
     return on;
+}
+#endif
+
+#ifdef POLY_SMOOTH
+// Section 3.5.6: the coverage of this fragment's square by the polygon - the area of the
+// square clipped by the polygon's boundary edges near the triangle that produced it
+// (polygon_smooth.geom).
+flat in vec3 g_smooth_edge[6];
+
+float glemu_polygon_coverage() {
+    vec2 sq[12];
+    sq[0] = vec2(-0.5, -0.5);
+    sq[1] = vec2(0.5, -0.5);
+    sq[2] = vec2(0.5, 0.5);
+    sq[3] = vec2(-0.5, 0.5);
+    int n = 4;
+    for (int e = 0; e < 6; ++e) {
+        vec2 en = g_smooth_edge[e].xy;
+        if (en == vec2(0.0)) continue;
+        // the edge relative to the fragment's centre
+        float c = g_smooth_edge[e].z - dot(en, gl_FragCoord.xy);
+        vec2 clipped[12];
+        int m = 0;
+        for (int k = 0; k < n; ++k) {
+            vec2 a = sq[k];
+            vec2 b = sq[(k + 1) % n];
+            float da = dot(en, a) - c;
+            float db = dot(en, b) - c;
+            if (da >= 0.0) clipped[m++] = a;
+            if ((da >= 0.0) != (db >= 0.0)) clipped[m++] = a + (b - a) * (da / (da - db));
+        }
+        sq = clipped;
+        n = m;
+        if (n < 3) return 0.0;
+    }
+    float twice = 0.0;
+    for (int k = 0; k < n; ++k) {
+        vec2 a = sq[k];
+        vec2 b = sq[(k + 1) % n];
+        twice += a.x * b.y - a.y * b.x;
+    }
+    return clamp(0.5 * abs(twice), 0.0, 1.0);
 }
 #endif
 
@@ -194,6 +237,10 @@ void main() {
     float point_coverage = glemu_smooth_point_coverage();
     if (point_coverage < 0.0) discard;
 #endif
+#ifdef POLY_SMOOTH
+    float polygon_coverage = glemu_polygon_coverage();
+    if (polygon_coverage <= 0.0) discard;
+#endif
     bool front = glemu_front_facing();
     vec4 primary;
     vec4 secondary = vec4(0.0);
@@ -256,6 +303,9 @@ void main() {
 #endif
 #ifdef POINT_SMOOTH
     color.a = clamp(color.a * point_coverage, 0.0, 1.0);
+#endif
+#ifdef POLY_SMOOTH
+    color.a = clamp(color.a, 0.0, 1.0) * polygon_coverage;  // section 3.12
 #endif
 #if ALPHA_FUNC != 0
     // Section 4.1.4: the reference value is converted to fixed point; the fragment's alpha is

@@ -31,6 +31,13 @@ out float gl_ClipDistance[8];
 in float in_edge;
 out float g_edge;
 #endif
+#ifdef POLY_SMOOTH
+// the neighbours of this vertex along its polygon's boundary (polygon_smooth.geom)
+in vec4 in_prev;
+in vec4 in_next;
+out vec4 g_prev_clip;
+out vec4 g_next_clip;
+#endif
 
 // The modelview this vertex was specified under (section 2.11): the Transform block's, or
 // with a matrix palette the entry the vertex names.
@@ -162,6 +169,10 @@ void main() {
     v_out.facing = 1.0;
 #ifdef USE_GEOMETRY
     g_edge = in_edge;
+#endif
+#ifdef POLY_SMOOTH
+    g_prev_clip = u_projection * (glemu_modelview() * in_prev);
+    g_next_clip = u_projection * (glemu_modelview() * in_next);
 #endif
 #ifdef LIGHTING
     vec3 N = glemu_eye_normal();

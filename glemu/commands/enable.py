@@ -107,6 +107,7 @@ CAPABILITIES: dict[int, tuple[Callable, Callable]] = {
     int(E.GL_POLYGON_OFFSET_POINT): _attr("polygon", "offset_point"),
     int(E.GL_LINE_SMOOTH): _attr("line", "smooth"),
     int(E.GL_POLYGON_STIPPLE): _attr("polygon", "stipple"),
+    int(E.GL_POLYGON_SMOOTH): _attr("polygon", "smooth"),
     int(E.GL_LINE_STIPPLE): _attr("line", "stipple"),
     int(E.GL_POINT_SMOOTH): _attr("point", "smooth"),
     int(E.GL_FOG): _attr("fog", "enabled"),
@@ -127,7 +128,6 @@ for _i in range(8):
 #: off by default); enabling one raises NotEmulatedError naming it.
 NOT_EMULATED = {
     int(getattr(E, n)): n for n in (
-        "GL_POLYGON_SMOOTH",
         "GL_TEXTURE_3D", "GL_TEXTURE_CUBE_MAP", "GL_COLOR_SUM",
         "GL_INDEX_LOGIC_OP", "GL_SAMPLE_ALPHA_TO_COVERAGE",
         "GL_SAMPLE_ALPHA_TO_ONE", "GL_SAMPLE_COVERAGE", "GL_COLOR_TABLE", "GL_CONVOLUTION_1D",

@@ -17,11 +17,15 @@ class _Buffers:
         self.ibo: moderngl.Buffer | None = None
         self.ebo: moderngl.Buffer | None = None  # per-vertex edge flags (polygon mode pass)
         self.xbo: moderngl.Buffer | None = None  # per-vertex matrix palette index
+        #: per vertex, the previous and next vertex positions along its polygon's boundary
+        #: (GL_POLYGON_SMOOTH pass)
+        self.abo: moderngl.Buffer | None = None
         self._vaos: dict[tuple, moderngl.VertexArray] = {}
 
     def vao(self, program: moderngl.Program, *, materials: bool, edges: bool = False,
-            indexed: bool = True, palette: bool = False) -> moderngl.VertexArray:
-        key = (program.glo, materials, edges, indexed, palette)
+            indexed: bool = True, palette: bool = False,
+            outline: bool = False) -> moderngl.VertexArray:
+        key = (program.glo, materials, edges, indexed, palette, outline)
         vao = self._vaos.get(key)
         if vao is None:
             content = [(self.vbo, FORMAT, *ATTRIBUTES)]
@@ -31,6 +35,8 @@ class _Buffers:
                 content.append((self.ebo, "1f", "in_edge"))
             if palette and self.xbo is not None:
                 content.append((self.xbo, "1f", "in_matrix"))
+            if outline and self.abo is not None:
+                content.append((self.abo, "4f 4f", "in_prev", "in_next"))
             vao = self.mgl.vertex_array(program, content,
                                         index_buffer=self.ibo if indexed else None,
                                         index_element_size=4, skip_errors=True)
@@ -44,10 +50,10 @@ class _Buffers:
 
     def release(self) -> None:
         self._drop_vaos()
-        for b in (self.vbo, self.mbo, self.ibo, self.ebo, self.xbo):
+        for b in (self.vbo, self.mbo, self.ibo, self.ebo, self.xbo, self.abo):
             if b is not None:
                 b.release()
-        self.vbo = self.mbo = self.ibo = self.ebo = self.xbo = None
+        self.vbo = self.mbo = self.ibo = self.ebo = self.xbo = self.abo = None
 
 
 #: Batches at least this large orphan the stream buffer before writing (a fresh store, so a GPU
@@ -83,7 +89,8 @@ class StreamSource(_Buffers):
 
     def upload(self, vertices: np.ndarray, indices: np.ndarray | None,
                materials: np.ndarray | None = None, edges: np.ndarray | None = None,
-               matrix_index: np.ndarray | None = None) -> None:
+               matrix_index: np.ndarray | None = None,
+               outline: np.ndarray | None = None) -> None:
         """``indices`` None: the batch is drawn unindexed, the index buffer is left as it is."""
         self._fit("vbo", vertices)
         if indices is not None or self.ibo is None:
@@ -95,6 +102,8 @@ class StreamSource(_Buffers):
             self._fit("ebo", edges)
         if matrix_index is not None:
             self._fit("xbo", matrix_index)
+        if outline is not None:
+            self._fit("abo", outline)
         # Every buffer must exist for the vertex-array cache keys to be valid.
         if self.mbo is None:
             self._fit("mbo", np.zeros(34, np.float32))
@@ -102,6 +111,8 @@ class StreamSource(_Buffers):
             self._fit("ebo", np.zeros(1, np.float32))
         if self.xbo is None:
             self._fit("xbo", np.zeros(1, np.float32))
+        if self.abo is None:
+            self._fit("abo", np.zeros(8, np.float32))
 
 
 class StaticSource(_Buffers):

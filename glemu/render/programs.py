@@ -103,6 +103,8 @@ class ProgramCache:
             gs, _ = build_source("polygon_mode.geom", defines)
         elif key.line_stipple:
             gs, _ = build_source("line_stipple.geom", defines)
+        elif key.polygon_smooth:
+            gs, _ = build_source("polygon_smooth.geom", defines)
         try:
             prog = self.ctx.program(vertex_shader=vs, fragment_shader=fs, geometry_shader=gs)
         except Exception as exc:  # moderngl.Error

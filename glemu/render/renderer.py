@@ -14,6 +14,7 @@ import numpy as np
 
 from glemu.error import NotEmulatedError
 from glemu.geometry import primitives as P
+from glemu.geometry.polygon_outline import boundary_neighbours
 from glemu.render import uniforms
 from glemu.render.geometry_source import StaticSource, StreamSource, _Buffers
 from glemu.render.pipeline_state import PipelineState
@@ -115,12 +116,13 @@ class Renderer:
     def make_key(self, per_vertex_material: bool, poly_output: int = 0,
                  poly_faces: int = 0, points: bool = False,
                  filled: bool = False, stippled_lines: bool = False,
-                 palette: bool = False) -> tuple[ShaderKey, object]:
+                 palette: bool = False, smooth_fill: bool = False) -> tuple[ShaderKey, object]:
         """The shader key of the current state (and the texture it samples, or None).  Keys
         are looked up by the raw state values they are made of, not rebuilt per draw.
         ``points``: the draw rasterizes points (GL_POINTS, or glPolygonMode(GL_POINT) when
         ``poly_output`` is 2); ``filled``: it rasterizes filled polygons; ``palette``: the
-        vertices carry matrix palette indices."""
+        vertices carry matrix palette indices; ``smooth_fill``: filled polygons drawn through the
+        GL_POLYGON_SMOOTH program."""
         st = self.state
         lt = st.lighting
         tex_key, tex = self._texture_key()
@@ -130,13 +132,15 @@ class Renderer:
                tex_key, fog.enabled and fog.mode, color.alpha_test and color.alpha_func,
                tuple(t.clip_enabled), t.normalize, t.rescale_normal, poly_output, poly_faces,
                points and (st.point.smooth or 2, st.point.attenuated()),
-               filled and st.polygon.stipple, stippled_lines, texgen, palette)
+               filled and st.polygon.stipple, stippled_lines, texgen, palette, smooth_fill)
         key = self._keys.get(raw)
         if key is None:
             key = self._build_key(tex_key, per_vertex_material, poly_output, poly_faces, points,
                                   filled, stippled_lines, texgen)
             if palette:
                 key = replace(key, matrix_palette=True)
+            if smooth_fill:
+                key = replace(key, polygon_smooth=True)
             self._keys[raw] = key
         return key, tex
 
@@ -272,9 +276,9 @@ class Renderer:
 
     def _program(self, per_vertex_material: bool, poly_output: int = 0, poly_faces: int = 0,
                  points: bool = False, filled: bool = False, stippled_lines: bool = False,
-                 palette: bool = False):
+                 palette: bool = False, smooth_fill: bool = False):
         key, tex = self.make_key(per_vertex_material, poly_output, poly_faces, points, filled,
-                                 stippled_lines, palette)
+                                 stippled_lines, palette, smooth_fill)
         prog = self.programs.get(key)
         if tex is not None:
             self.textures.sync(tex).use(0)
@@ -368,13 +372,17 @@ class Renderer:
         user_cull = self._user_cull_bits()
         poly = st.polygon
         if palette and (base == P.GL_TRIANGLES and (poly.mode_front != GL_FILL
-                                                    or poly.mode_back != GL_FILL)
+                                                    or poly.mode_back != GL_FILL or poly.smooth)
                         or base == P.GL_LINES and st.line.stipple):
-            raise AssertionError("a matrix palette batch under a polygon mode or line stipple")
+            raise AssertionError("a matrix palette batch under a polygon mode, polygon smooth "
+                                 "or line stipple")
         if base == P.GL_TRIANGLES and (poly.mode_front != GL_FILL or poly.mode_back != GL_FILL):
             self._draw_polygon_modes(source, first, count, pv_mat, user_cull, expand)
             return
         if base == P.GL_TRIANGLES and user_cull == 3:
+            return
+        if base == P.GL_TRIANGLES and poly.smooth:
+            self._draw_smooth_polygons(pv_mat, 3 & ~user_cull, expand)
             return
         if base == P.GL_LINES and st.line.stipple:
             self._draw_stippled_lines(pv_mat, expand)
@@ -447,6 +455,33 @@ class Renderer:
             P.GL_LINES, vertices=len(corner))
         self.draw_calls += 1
 
+    def _draw_smooth_polygons(self, pv_mat: bool, keep: int, expand) -> None:
+        """GL_POLYGON_SMOOTH (section 3.5.6): the triangles drawn unindexed, each corner carrying
+        the edge flag of the polygon edge it starts, through shaders/polygon_smooth.geom, which
+        widens them across their boundary edges; ``keep``: the faces culling leaves (bit 0
+        front, bit 1 back)."""
+        st = self.state
+        vertices, idx, materials, edges = expand()
+        if edges is None:
+            edges = np.ones((len(idx) // 3, 3), dtype=bool)
+        corner = np.ascontiguousarray(idx, dtype=np.int64)
+        prev, nxt = boundary_neighbours(corner.reshape(-1, 3), edges)
+        outline = np.concatenate([vertices[prev.reshape(-1), 0:4],
+                                  vertices[nxt.reshape(-1), 0:4]], axis=1)
+        ex_m = materials[corner] if (materials is not None and pv_mat) else None
+        self.poly_stream.upload(vertices[corner], np.arange(len(corner), dtype=np.int32), ex_m,
+                                edges.reshape(-1).astype(np.float32),
+                                outline=np.ascontiguousarray(outline, dtype=np.float32))
+        key, prog = self._program(pv_mat, filled=True, smooth_fill=True)
+        if "u_poly_state" in prog:  # read only where the face matters (two-sided lighting)
+            prog["u_poly_state"].value = (1.0 if st.polygon.front_face == GL_CCW else 0.0,
+                                          0.0, 0.0, 0.0)
+        self.pipeline.apply(st, cull=_CULL_FOR_KEEP[keep],
+                            clip_mask=key.clip_mask, base_mode=P.GL_TRIANGLES)
+        self.poly_stream.vao(prog, materials=pv_mat, edges=True, indexed=False,
+                             outline=True).render(P.GL_TRIANGLES, vertices=len(corner))
+        self.draw_calls += 1
+
     def _draw_polygon_modes(self, source, first, count, pv_mat, user_cull, expand) -> None:
         st = self.state
         p = st.polygon
@@ -454,7 +489,9 @@ class Renderer:
         faces = {GL_FILL: 0, GL_LINE: 0, GL_POINT: 0}
         faces[p.mode_front] |= 1 & keep
         faces[p.mode_back] |= 2 & keep
-        if faces[GL_FILL]:
+        if faces[GL_FILL] and p.smooth:
+            self._draw_smooth_polygons(pv_mat, faces[GL_FILL], expand)
+        elif faces[GL_FILL]:
             key, prog = self._program(pv_mat, filled=True)
             self.pipeline.apply(st, cull=_CULL_FOR_KEEP[faces[GL_FILL]],
                                 clip_mask=key.clip_mask, base_mode=P.GL_TRIANGLES)

@@ -71,6 +71,9 @@ class ShaderKey:
     polygon_stipple: bool = False
     #: a GL_LINES draw with GL_LINE_STIPPLE on (shaders/line_stipple.geom, ff.frag).
     line_stipple: bool = False
+    #: a filled-polygon draw with GL_POLYGON_SMOOTH on (shaders/polygon_smooth.geom widens
+    #: the triangles, ff.frag multiplies alpha by the coverage).
+    polygon_smooth: bool = False
     #: a batch whose vertices carry an index into a palette of modelview matrices (modelview
     #: commands between its blocks, glemu.context.Context.matrix_joins_batch).
     matrix_palette: bool = False
@@ -132,6 +135,9 @@ class ShaderKey:
             d["LINE_STIPPLE"] = "1"
         if self.polygon_stipple:
             d["POLYGON_STIPPLE"] = "1"
+        if self.polygon_smooth:
+            d["USE_GEOMETRY"] = "1"
+            d["POLY_SMOOTH"] = "1"
         if self.point_snap:
             d["POINT_SNAP"] = "1"
         if self.point_smooth:
