@@ -122,7 +122,10 @@ glDepthRangef = glDepthRange
 
 
 def glClipPlane(plane, equation):
-    return _call("glClipPlane", T.clip_plane, plane, tuple(float(v) for v in equation))
+    eq = tuple(float(v) for v in np.asarray(equation, dtype=np.float64).reshape(-1))
+    if len(eq) != 4:  # PyOpenGL checks the array's size for this one
+        raise ValueError(f"Expected 32 byte array, got {8 * len(eq)} byte array", equation)
+    return _call("glClipPlane", T.clip_plane, plane, eq)
 
 
 def glGetClipPlane(plane):

@@ -7,6 +7,7 @@ import numpy as np
 
 from glemu import _enums as E
 from glemu.commands.errors import check_enum, invalid_enum, invalid_value
+from glemu.commands.params import padded
 from glemu.context import RECORDER
 from glemu.extensions import (
     GL_HALFWAY_VECTOR_GLEMU,
@@ -53,12 +54,13 @@ def light(ctx, light: int, pname: int, params: tuple, scalar: bool) -> None:
     if scalar and p not in _SCALAR_LIGHT:
         raise invalid_enum(f"glLight scalar form with vector parameter 0x{p:X}")
     if p in _COLOR_PNAMES:
-        setattr(L, _COLOR_PNAMES[p], _f32(params[:4]))
+        setattr(L, _COLOR_PNAMES[p], _f32(padded(params, 4)))
     elif p == int(E.GL_POSITION):
-        v = ctx.state.transform.modelview.top * glm.vec4(*[float(x) for x in params[:4]])
+        v = ctx.state.transform.modelview.top * glm.vec4(*[float(x) for x in padded(params, 4)])
         L.position = (v.x, v.y, v.z, v.w)
     elif p == int(E.GL_SPOT_DIRECTION):
-        v = glm.mat3(ctx.state.transform.modelview.top) * glm.vec3(*[float(x) for x in params[:3]])
+        d = [float(x) for x in padded(params, 3)]
+        v = glm.mat3(ctx.state.transform.modelview.top) * glm.vec3(*d)
         L.spot_direction = (v.x, v.y, v.z)
     elif p == int(E.GL_SPOT_EXPONENT):
         x = _f32(params[:1])[0]
@@ -117,7 +119,7 @@ def material_check(face: int, pname: int, params: tuple, scalar: bool):
         return _FACES[f], ("shininess",), (x,)
     if p == int(E.GL_COLOR_INDEXES):
         return _FACES[f], (), ()
-    return _FACES[f], _MATERIAL_PNAMES[p], _f32(params[:4])
+    return _FACES[f], _MATERIAL_PNAMES[p], _f32(padded(params, 4))
 
 
 def _untracked(ctx, faces, attrs):
@@ -172,7 +174,7 @@ def light_model(ctx, pname: int, params: tuple, scalar: bool) -> None:
     if p == int(E.GL_LIGHT_MODEL_AMBIENT):
         if scalar:
             raise invalid_enum("glLightModel scalar form with GL_LIGHT_MODEL_AMBIENT")
-        lt.model_ambient = _f32(params[:4])
+        lt.model_ambient = _f32(padded(params, 4))
     elif p == int(E.GL_LIGHT_MODEL_LOCAL_VIEWER):
         lt.local_viewer = float(params[0]) != 0.0
     elif p == int(E.GL_LIGHT_MODEL_TWO_SIDE):

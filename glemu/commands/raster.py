@@ -5,6 +5,7 @@ import numpy as np
 
 from glemu import _enums as E
 from glemu.commands.errors import check_enum, invalid_enum, invalid_operation, invalid_value
+from glemu.commands.params import padded
 from glemu.error import NotEmulatedError
 from glemu.state import next_serial
 
@@ -181,7 +182,7 @@ def point_parameter(ctx, pname, values: tuple, vector: bool) -> None:
     if p == int(E.GL_POINT_DISTANCE_ATTENUATION):
         if not vector:
             raise invalid_enum("glPointParameter scalar form with GL_POINT_DISTANCE_ATTENUATION")
-        pt.attenuation = tuple(float(np.float32(v)) for v in values[:3])
+        pt.attenuation = tuple(float(np.float32(v)) for v in padded(values, 3))
         return
     if p == int(E.GL_POINT_SPRITE_COORD_ORIGIN):
         raise NotEmulatedError("glPointParameter(GL_POINT_SPRITE_COORD_ORIGIN)",
@@ -338,7 +339,7 @@ def fog(ctx, pname, params, scalar: bool) -> None:
     elif p == int(E.GL_FOG_COLOR):
         if scalar:
             raise invalid_enum("glFog scalar form with GL_FOG_COLOR")
-        f.color = tuple(_clamp01(v) for v in params[:4])
+        f.color = tuple(_clamp01(v) for v in padded(params, 4))
     elif p == int(E.GL_FOG_COORDINATE_SOURCE):
         v = int(params[0])
         if v == int(E.GL_FOG_COORDINATE):

@@ -9,6 +9,7 @@ from glemu._glm import glm
 import numpy as np
 
 from glemu.commands.errors import invalid_enum
+from glemu.commands.params import padded
 from glemu.render.shader_key import TEXGEN_CODES
 from glemu.state import next_serial
 
@@ -48,7 +49,7 @@ def tex_gen(ctx, coord: int, pname: int, values: tuple, vector: bool) -> None:
         return
     if p not in (GL_OBJECT_PLANE, GL_EYE_PLANE) or not vector:
         raise invalid_enum(f"glTexGen parameter 0x{p:X}")
-    plane = tuple(float(np.float32(v)) for v in values[:4])
+    plane = tuple(float(np.float32(v)) for v in padded(values, 4))
     if p == GL_OBJECT_PLANE:
         unit.object_planes = _replace(unit.object_planes, i, plane)
     else:

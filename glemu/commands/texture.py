@@ -16,6 +16,7 @@ import numpy as np
 from glemu import _enums as E
 from glemu.commands import pixels as PX
 from glemu.commands.errors import check_enum, invalid_enum, invalid_operation, invalid_value
+from glemu.commands.params import padded
 from glemu.error import NotEmulatedError
 from glemu.state import next_serial
 from glemu.state.texture import TextureImage, TextureObject, object_key
@@ -455,9 +456,9 @@ def tex_parameter(ctx, target, pname, values, vector: bool, integer: bool) -> No
         if not vector:
             raise invalid_enum("glTexParameter scalar form with GL_TEXTURE_BORDER_COLOR")
         if integer:
-            cols = [(2.0 * float(v) + 1.0) / 4294967295.0 for v in values[:4]]
+            cols = [(2.0 * float(v) + 1.0) / 4294967295.0 for v in padded(values, 4)]
         else:
-            cols = [float(v) for v in values[:4]]
+            cols = [float(v) for v in padded(values, 4)]
         tex.border_color = tuple(min(max(float(np.float32(c)), 0.0), 1.0) for c in cols)
     elif name == "GL_TEXTURE_MIN_FILTER":
         tex.min_filter = check_enum(int(v0), _MIN_FILTERS, "minification filter")
@@ -581,7 +582,7 @@ def tex_env(ctx, target, pname, values, vector: bool, integer: bool) -> None:
             raise NotEmulatedError("glTexEnv(GL_TEXTURE_ENV_MODE, GL_COMBINE)")
         unit.env_mode = check_enum(m, _ENV_MODES, "texture environment mode")
     elif p == int(E.GL_TEXTURE_ENV_COLOR):
-        vals = list(values[:4]) if vector else [values[0], 0, 0, 0]
+        vals = list(padded(values, 4)) if vector else [values[0], 0, 0, 0]
         if integer and vector:
             cols = [(2.0 * float(v) + 1.0) / 4294967295.0 for v in vals]
         else:
