@@ -119,6 +119,23 @@ def test_many_small_objects_match_freeglut(xvfb, frames, monkeypatch):
     assert len(draws) <= 16 * frames  # one draw per object would be ~75 a frame
 
 
+# Classic programs (Red Book examples as Python ports write them, NeHe lessons, course code,
+# PyOpenGL's array idioms), each unchanged: frame 1 on glemu against PyOpenGL + freeglut on
+# Mesa.  NeHe lesson 7: one pixel of its GL_NEAREST-textured cube lands on a texel edge, where
+# the texel chosen follows the last bit of the interpolated coordinate (measured: 1 pixel, 3
+# levels); every other program matches to the pixel.
+CLASSICS = sorted((SCRIPTS / "classics").glob("*.py"))
+CLASSIC_TIES = {"nehe_lesson7": 1}
+
+
+@pytest.mark.parametrize("script", CLASSICS, ids=[p.stem for p in CLASSICS])
+def test_classic_program_matches_freeglut(xvfb, script):
+    expected = reference_frame(xvfb, script, 1)
+    actual = run_script(str(script), frames=1)
+    assert (expected != expected[0, 0]).any(axis=2).sum() > 2000  # the program drew
+    assert differing(actual, expected) <= CLASSIC_TIES.get(script.stem, 0)
+
+
 def test_cli_snapshot_matches_freeglut(xvfb, tmp_path):
     out = tmp_path / "cube.png"
     proc = glemu_run(["--headless", "--frames", "6", "--size", "200x150", "--snapshot",
