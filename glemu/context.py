@@ -349,9 +349,16 @@ class Context:
         lt = self.state.lighting
         # take() empties the recorder: read what its attribute calls leave current first.
         last = rec.last_normal(), rec.last_color(), rec.last_tex(), rec.last_edge()
-        vertices, materials, segments, mat_events, palette = rec.take(
-            lt.materials[0], lt.materials[1], quad_split=self.renderer.mesa_quad_split,
-            fill_normal=fill_normal, reset=False)
+        try:
+            vertices, materials, segments, mat_events, palette = rec.take(
+                lt.materials[0], lt.materials[1], quad_split=self.renderer.mesa_quad_split,
+                fill_normal=fill_normal, reset=False)
+        except (TypeError, ValueError):
+            # An argument that is not a number (PyOpenGL's ctypes conversion refuses it at the
+            # call; glemu records calls unconverted and finds it here): the batch is dropped
+            # and the current values stay those before it, so the context remains usable.
+            rec.reset()
+            raise
         # The renderer hands a large draw to the driver at once (FLUSH_MIN_VERTICES in
         # render/renderer.py): emptying the recorder's lists (a decref per recorded float)
         # only after the draw overlaps with llvmpipe rasterizing it.
@@ -383,8 +390,12 @@ class Context:
         has_geometry = bool(rec.runs)
         if has_geometry:
             # (no palette: modelview commands never join a batch while compiling)
-            vertices, materials, segments, events, _palette = rec.take(_NAN_MATERIAL,
-                                                                       _NAN_MATERIAL)
+            try:
+                vertices, materials, segments, events, _palette = rec.take(_NAN_MATERIAL,
+                                                                           _NAN_MATERIAL)
+            except (TypeError, ValueError):  # see _draw_batch
+                rec.reset()
+                raise
             builder.items.append(("geometry", self._make_geometry(vertices, materials, segments)))
             if events:
                 builder.items.append(("materials", events))

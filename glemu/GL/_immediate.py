@@ -109,7 +109,7 @@ def glNormal3f(x, y, z):
     if _rec.open:
         _normal[0] = (x, y, z)
     else:
-        _ctx().state.current.normal = (x, y, z)
+        _ctx().state.current.normal = (float(x), float(y), float(z))
 
 
 def glNormal3fv(v):
@@ -122,16 +122,19 @@ def glNormal(*args):
     glNormal3f(*args)
 
 
+# The integer forms take C integers: ctypes converts a Python int out of the type's range by
+# wrapping it (glColor3ub(300, ...) is 44, glColor3ub(-1, ...) 255), and so do these, before
+# Table 2.9's mapping to [-1, 1] / [0, 1].
 def _snorm8(v):
-    return (2.0 * v + 1.0) * _B
+    return (2.0 * (((int(v) + 0x80) & 0xFF) - 0x80) + 1.0) * _B
 
 
 def _snorm16(v):
-    return (2.0 * v + 1.0) * _S
+    return (2.0 * (((int(v) + 0x8000) & 0xFFFF) - 0x8000) + 1.0) * _S
 
 
 def _snorm32(v):
-    return (2.0 * v + 1.0) * _I
+    return (2.0 * (((int(v) + 0x80000000) & 0xFFFFFFFF) - 0x80000000) + 1.0) * _I
 
 
 def glNormal3b(x, y, z):
@@ -168,7 +171,7 @@ def glColor4f(r, g, b, a):
         _c_ev((len(_verts), r, g, b, a))
     else:
         ctx = _ctx()
-        ctx.state.current.color = (r, g, b, a)
+        ctx.state.current.color = (float(r), float(g), float(b), float(a))
         if ctx.state.lighting.color_material:
             ctx.color_changed()
 
@@ -218,15 +221,15 @@ def _color_conv(conv, n):
 
 
 def _ub(v):
-    return v * _B
+    return (int(v) & 0xFF) * _B
 
 
 def _us(v):
-    return v * _S
+    return (int(v) & 0xFFFF) * _S
 
 
 def _ui(v):
-    return v * _I
+    return (int(v) & 0xFFFFFFFF) * _I
 
 
 glColor3b, glColor4b = _color_conv(_snorm8, 3), _color_conv(_snorm8, 4)
@@ -257,7 +260,7 @@ def glTexCoord4f(s, t, r, q):
     if _rec.open:
         _t_ev((len(_verts), s, t, r, q))
     else:
-        _ctx().state.current.texcoord = (s, t, r, q)
+        _ctx().state.current.texcoord = (float(s), float(t), float(r), float(q))
 
 
 def glTexCoord1f(s):
@@ -268,7 +271,7 @@ def glTexCoord2f(s, t):
     if _rec.open:
         _t_ev((len(_verts), s, t, 0.0, 1.0))
     else:
-        _ctx().state.current.texcoord = (s, t, 0.0, 1.0)
+        _ctx().state.current.texcoord = (float(s), float(t), 0.0, 1.0)
 
 
 def glTexCoord3f(s, t, r):

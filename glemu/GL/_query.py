@@ -37,6 +37,13 @@ def glGetFloatv(pname):
     return _shape(pname, _get("glGetFloatv", pname), np.float32)
 
 
+def colour_ints(values) -> list[int]:
+    """Colours and normals as integers (section 6.1.2: mapped linearly, 1.0 to the largest
+    integer; the rounding is left open): GL holds them in single precision, and Mesa's
+    FLOAT_TO_INT truncates the product - glemu does the same."""
+    return [int(float(np.float32(v)) * 2147483647.0) for v in values]
+
+
 def glGetDoublev(pname):
     return _shape(pname, _get("glGetDoublev", pname), np.float64)
 
@@ -47,8 +54,7 @@ def glGetIntegerv(pname):
         return None
     p = int(pname)
     if p in Q.COLOR_PNAMES:
-        # Section 6.1.2: colours and normals map linearly to the full integer range.
-        values = [int(round(float(v) * 2147483647.0)) for v in values]
+        values = colour_ints(values)
     else:
         values = [_iround(float(v)) for v in values]
     return _shape(pname, values, np.int32)
@@ -106,7 +112,7 @@ def glGetLightiv(light, pname):
     if v is None:
         return None
     if int(pname) in (0x1200, 0x1201, 0x1202):
-        v = [round(x * 2147483647.0) for x in v]
+        return _vec(colour_ints(v), np.int32)
     return _vec([int(round(x)) for x in v], np.int32)
 
 
@@ -120,7 +126,7 @@ def glGetMaterialiv(face, pname):
     if v is None:
         return None
     if int(pname) != 0x1601:
-        v = [round(x * 2147483647.0) for x in v]
+        return _vec(colour_ints(v), np.int32)
     return _vec([int(round(x)) for x in v], np.int32)
 
 

@@ -8,7 +8,7 @@ from glemu import _enums as E
 from glemu.commands import pixels as PX
 from glemu.commands import texture as TX
 from glemu.GL._immediate import _ctx
-from glemu.GL._query import pyopengl_pixels
+from glemu.GL._query import colour_ints, pyopengl_pixels
 
 _INT_PNAMES_AS_COLOR = {int(E.GL_TEXTURE_BORDER_COLOR), int(E.GL_TEXTURE_ENV_COLOR)}
 
@@ -208,17 +208,12 @@ def _shape(values, dtype):
     return arr[0] if arr.size == 1 else arr
 
 
-def _colour_ints(values):
-    """Colours as integers (section 6.1.2), truncated as Mesa's FLOAT_TO_INT does."""
-    return [int(float(np.float32(v)) * 2147483647.0) for v in values]
-
-
 def glGetTexParameteriv(target, pname):
     v = _ctx().call("glGetTexParameteriv", TX.get_tex_parameter, target, pname, compiled=False)
     if v is None:
         return None
     if int(pname) in _INT_PNAMES_AS_COLOR:
-        return _shape(_colour_ints(v), np.int32)
+        return _shape(colour_ints(v), np.int32)
     return _shape([round(float(x)) for x in v], np.int32)
 
 
@@ -265,7 +260,7 @@ def glGetTexEnviv(target, pname):
     if v is None:
         return None
     if int(pname) in _INT_PNAMES_AS_COLOR:
-        return _shape(_colour_ints(v), np.int32)
+        return _shape(colour_ints(v), np.int32)
     return _shape([int(x) for x in v], np.int32)
 
 

@@ -51,6 +51,18 @@ def _floats(values: list, dtype=np.float32) -> np.ndarray:
         return out
     except OverflowError:
         return np.fromiter(values, dtype, n)
+    except struct.error:
+        bad = next(v for v in values if not _is_number(v))
+        raise TypeError(f"a vertex attribute is not a number: {bad!r} (the immediate-mode "
+                        "batch it was given in is dropped)") from None
+
+
+def _is_number(v) -> bool:
+    try:
+        struct.pack("d", v)
+    except (struct.error, OverflowError):
+        return isinstance(v, int)
+    return True
 
 
 #: Floats glVertex records per vertex: x, y, z, w, then the current normal (NRM's columns).

@@ -84,12 +84,16 @@ def default_lights() -> list[Light]:
     return lights
 
 
+#: 0.2 and 0.8 as GL holds them, in single precision (what glGetMaterialiv maps to integers).
+_F02, _F08 = 0.20000000298023224, 0.800000011920929
+
+
 @dataclass
 class Material:
     """The material parameters of one face (Table 2.9)."""
 
-    ambient: Vec4 = (0.2, 0.2, 0.2, 1.0)
-    diffuse: Vec4 = (0.8, 0.8, 0.8, 1.0)
+    ambient: Vec4 = (_F02, _F02, _F02, 1.0)
+    diffuse: Vec4 = (_F08, _F08, _F08, 1.0)
     specular: Vec4 = (0.0, 0.0, 0.0, 1.0)
     emission: Vec4 = (0.0, 0.0, 0.0, 1.0)
     shininess: float = 0.0
@@ -106,7 +110,7 @@ class LightingState:
     lights: list[Light] = field(default_factory=default_lights)
     #: ``materials[0]`` is the front material, ``materials[1]`` the back.
     materials: list[Material] = field(default_factory=lambda: [Material(), Material()])
-    model_ambient: Vec4 = (0.2, 0.2, 0.2, 1.0)
+    model_ambient: Vec4 = (_F02, _F02, _F02, 1.0)
     local_viewer: bool = False
     two_side: bool = False
     separate_specular: bool = False
