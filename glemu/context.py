@@ -576,6 +576,42 @@ class Context:
 def current() -> Context:
     ctx = _current.ctx
     if ctx is None:
+        from glemu import config
+
+        if config.CALLS_WITHOUT_CONTEXT == "ignore":
+            return _limbo()
         raise NoContext("no current glemu context: create one with glemu.Context(...) or "
                         "glutCreateWindow")
     return ctx
+
+
+#: The context that absorbs GL calls made with none current under
+#: config.CALLS_WITHOUT_CONTEXT = "ignore": nothing it holds reaches a window.
+_LIMBO: list[Context] = []
+
+
+def _limbo() -> Context:
+    import sys
+
+    if not _LIMBO or _LIMBO[0]._released:
+        _LIMBO[:] = [Context(1, 1)]
+        frame, caller = sys._getframe(1), "a GL function"
+        while frame is not None:
+            if frame.f_code.co_name.startswith("gl"):
+                caller = frame.f_code.co_name
+                break
+            frame = frame.f_back
+        print(f"glemu: {caller} was called with no current GL context (before glutCreateWindow, "
+              "or after its window was destroyed); such calls have no effect, as in OpenGL",
+              file=sys.stderr)
+    ctx = _LIMBO[0]
+    _current.ctx = None  # Context() made it current; it must stay only the fallback
+    return ctx
+
+
+def release_limbo() -> None:
+    """Free the context that absorbed calls made with none current (end of ``glemu run``)."""
+    while _LIMBO:
+        ctx = _LIMBO.pop()
+        if not ctx._released:
+            ctx.release()

@@ -98,6 +98,46 @@ def test_error_checking_flag_is_forwarded_and_restored(tmp_path, capsys):
     assert config.ERROR_CHECKING is True
 
 
+def test_gl_calls_without_a_context_are_ignored_during_a_run_only(tmp_path, capsys):
+    """PyOpenGL hands a call made before glutCreateWindow to a driver with no context, which
+    ignores it; under glemu run it has no effect either (and stderr says so once).  Outside a
+    run, glemu's own API still raises NoContext."""
+    from glemu import _current, config
+    from glemu.error import NoContext
+
+    script = tmp_path / "early.py"
+    script.write_text(textwrap.dedent("""\
+        from OpenGL.GL import *
+        from OpenGL.GLUT import *
+        glClearColor(1.0, 0.0, 0.0, 1.0)
+        glShadeModel(GL_FLAT)
+        glutInit([])
+        glutInitWindowSize(16, 16)
+        glutCreateWindow(b"early")
+        def display():
+            print("shade", glGetIntegerv(GL_SHADE_MODEL) == GL_SMOOTH)
+            glClear(GL_COLOR_BUFFER_BIT)
+            glutSwapBuffers()
+        glutDisplayFunc(display)
+        glutMainLoop()
+        """))
+    frame = run_script(str(script))
+    captured = capsys.readouterr()
+    assert "shade True" in captured.out
+    assert captured.err.count("no current GL context") == 1
+    assert "glClearColor" in captured.err
+    assert tuple(frame[8, 8]) == (0, 0, 0, 255)
+    assert config.CALLS_WITHOUT_CONTEXT == "raise"
+    saved, _current.ctx = _current.ctx, None
+    try:
+        import glemu.GL as G
+
+        with pytest.raises(NoContext):
+            G.glClearColor(1, 0, 0, 1)
+    finally:
+        _current.ctx = saved
+
+
 # --------------------------------------------------------------------------- time, seeds, frames
 
 def test_virtual_clock_steps_per_frame(tmp_path, capsys):

@@ -241,6 +241,7 @@ class Session:
         py_random, np_random = random.getstate(), np.random.get_state()
         saved_default_rng = np.random.default_rng
         self.driver = RunDriver(self)
+        config.CALLS_WITHOUT_CONTEXT = "ignore"  # as PyOpenGL: see glemu.config
         outcome = Outcome()
         _window.reset()
         old_driver = _core.set_driver(self.driver)
@@ -267,6 +268,9 @@ class Session:
                 _window.reset()
             finally:
                 _core.set_driver(old_driver)
+                from glemu.context import release_limbo
+
+                release_limbo()
                 if self.clock is not None:
                     self.clock.uninstall()
                 sys.argv[:] = saved_argv
