@@ -10,5 +10,36 @@ GL_HALFWAY_VECTOR_GLEMU = _C("GL_HALFWAY_VECTOR_GLEMU", 0x7A6E1)
 #: Phong: R . V with R the light direction mirrored about N (the textbook model).
 GL_REFLECTION_VECTOR_GLEMU = _C("GL_REFLECTION_VECTOR_GLEMU", 0x7A6E2)
 
+#: What ``glGetString(GL_EXTENSIONS)`` lists: only extensions whose every command and token glemu
+#: emulates (tests/test_extension_modules.py checks each command against glemu.GL and each token
+#: in a call).  ``OpenGL.GL.<VENDOR>.<name>``'s ``glInit...()`` answers from this list, so
+#: naming an extension here is all it takes for a legacy program's check of it to pass.
+EXTENSIONS = (
+    "GL_WIN_phong_shading",            # glShadeModel(GL_PHONG_WIN), glHint(GL_PHONG_HINT_WIN)
+    "GL_EXT_separate_specular_color",  # GL_LIGHT_MODEL_COLOR_CONTROL (GL 1.2)
+    "GL_EXT_rescale_normal",           # GL_RESCALE_NORMAL (GL 1.2)
+    "GL_ARB_point_parameters",         # glPointParameterf[v] (GL 1.4)
+    "GL_EXT_point_parameters",
+    "GL_ARB_window_pos",               # glWindowPos* (GL 1.4)
+    "GL_EXT_blend_color",              # glBlendColor, GL_CONSTANT_COLOR ... (GL 1.4)
+    "GL_EXT_blend_minmax",             # glBlendEquation, GL_MIN / GL_MAX (GL 1.4)
+    "GL_EXT_blend_subtract",           # GL_FUNC_SUBTRACT / _REVERSE_SUBTRACT (GL 1.4)
+    "GL_EXT_blend_func_separate",      # glBlendFuncSeparate (GL 1.4)
+    "GL_NV_blend_square",              # source / destination colour as its own factor (GL 1.4)
+    "GL_EXT_stencil_wrap",             # GL_INCR_WRAP / GL_DECR_WRAP (GL 1.4)
+    "GL_EXT_bgra",                     # GL_BGR / GL_BGRA pixel formats (GL 1.2)
+    "GL_EXT_subtexture",               # glTexSubImage1D / 2D (GL 1.1)
+    "GL_EXT_draw_range_elements",      # glDrawRangeElements (GL 1.2)
+    "GL_EXT_multi_draw_arrays",        # glMultiDrawArrays / Elements (GL 1.4)
+    "GL_SGIS_generate_mipmap",         # GL_GENERATE_MIPMAP (GL 1.4)
+    "GL_SGIS_texture_lod",             # GL_TEXTURE_MIN_LOD ... GL_TEXTURE_MAX_LEVEL (GL 1.2)
+    "GL_SGIS_texture_edge_clamp",      # GL_CLAMP_TO_EDGE (GL 1.2)
+    "GL_ARB_texture_border_clamp",     # GL_CLAMP_TO_BORDER (GL 1.3)
+    "GL_ARB_texture_mirrored_repeat",  # GL_MIRRORED_REPEAT (GL 1.4)
+    "GL_ARB_texture_env_add",          # GL_ADD texture environment (GL 1.3)
+    "GL_EXT_texture_env_add",
+    "GL_NV_texgen_reflection",         # GL_NORMAL_MAP / GL_REFLECTION_MAP texgen (GL 1.3)
+)
+
 __all__ = ["GL_LIGHT_MODEL_SPECULAR_VECTOR_GLEMU", "GL_HALFWAY_VECTOR_GLEMU",
            "GL_REFLECTION_VECTOR_GLEMU"]

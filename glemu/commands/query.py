@@ -270,5 +270,5 @@ def get_string(ctx, name: int) -> bytes:
 
         return f"1.5 glemu {__version__}".encode()
     if n == int(E.GL_EXTENSIONS):
-        return b"GL_WIN_phong_shading GL_EXT_separate_specular_color GL_EXT_rescale_normal"
+        return " ".join(X.EXTENSIONS).encode()
     raise invalid_enum(f"glGetString name 0x{n:X}")
