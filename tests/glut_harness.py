@@ -59,6 +59,33 @@ class Xvfb:
             self.proc.kill()
 
 
+def xvfb_where(probe: str, failure: str):
+    """An Xvfb on which the Python code ``probe`` exits 0, for a module-scoped fixture; skips,
+    with the reason (``failure`` + the probe's stderr), where there is none."""
+    import pytest
+
+    if shutil.which("Xvfb") is None:
+        pytest.skip("Xvfb is not installed: no X display to open a window on")
+    try:
+        server = Xvfb()
+    except RuntimeError as exc:
+        pytest.skip(str(exc))
+    proc = subprocess.run([sys.executable, "-c", probe], env=server.env(), capture_output=True,
+                          text=True, timeout=30)
+    if proc.returncode != 0:
+        server.close()
+        pytest.skip(f"{failure}: {proc.stderr[-300:]}")
+    yield server
+    server.close()
+
+
+def pyopengl_glut_xvfb():
+    """An Xvfb on which PyOpenGL's GLUT (freeglut, GLX) starts (as a module fixture:
+    ``xvfb = pytest.fixture(scope="module", name="xvfb")(pyopengl_glut_xvfb)``)."""
+    yield from xvfb_where("from OpenGL.GLUT import glutInit; glutInit(['x'])",
+                          "PyOpenGL's GLUT (freeglut, GLX) does not start")
+
+
 def clean_env() -> dict:
     """The environment for child processes: without the EGL platform the test process forces
     for its own PyOpenGL (mesa_reference), with glemu importable."""

@@ -10,7 +10,7 @@ import time
 
 import numpy as np
 import pytest
-from glut_harness import DEMOS, HERE, ROOT, Xvfb, differing
+from glut_harness import DEMOS, HERE, ROOT, differing, xvfb_where
 
 from glemu.runner import run_script
 
@@ -20,19 +20,8 @@ INPUT = HERE / "glut_scripts" / "input_echo.py"
 
 @pytest.fixture(scope="module")
 def xvfb():
-    if shutil.which("Xvfb") is None:
-        pytest.skip("Xvfb is not installed: no X display to open a window on")
-    try:
-        server = Xvfb()
-    except RuntimeError as exc:
-        pytest.skip(str(exc))
-    probe = subprocess.run([sys.executable, "-c", "import glfw, sys; sys.exit(0 if glfw.init() "
-                            "else 1)"], env=server.env(), capture_output=True, timeout=30)
-    if probe.returncode != 0:
-        server.close()
-        pytest.skip("glfw cannot open the Xvfb display")
-    yield server
-    server.close()
+    yield from xvfb_where("import glfw, sys; sys.exit(0 if glfw.init() else 1)",
+                          "glfw cannot open the Xvfb display")
 
 
 def _windowed_frame(xvfb, tmp_path, script, frames, capture, events=()):

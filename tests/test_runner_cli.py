@@ -101,10 +101,10 @@ def test_not_emulated_names_the_function_and_the_call(tmp_path):
 
 def test_unemulated_opengl_module_is_an_import_error(tmp_path):
     script = write_script(tmp_path, "ext.py",
-                          "from OpenGL.GL.ARB.shader_objects import *\n")
+                          "from OpenGL.GLE import *\n")
     proc = glemu_run(["--headless", str(script)])
     assert proc.returncode == 1
-    assert "ModuleNotFoundError: No module named 'OpenGL.GL.ARB'" in proc.stderr
+    assert "ModuleNotFoundError: No module named 'OpenGL.GLE'" in proc.stderr
     assert "glemu does not emulate it" in proc.stderr
 
 

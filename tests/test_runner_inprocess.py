@@ -50,7 +50,7 @@ def test_opengl_modules_are_glemus_during_the_run_and_pyopengl_after(tmp_path, c
         print(OpenGL.GL.__name__, OpenGL.GL.__spec__.name, freeglut.glutLeaveMainLoop is
               glutLeaveMainLoop, OpenGL.__version__.startswith("3.1"))
         try:
-            import OpenGL.GL.ARB.vertex_buffer_object
+            import OpenGL.GL.images
         except ImportError as exc:
             print("ImportError", exc.name)
         def display():
@@ -58,7 +58,7 @@ def test_opengl_modules_are_glemus_during_the_run_and_pyopengl_after(tmp_path, c
         """, capsys, tail=SIMPLE_WINDOW + "glutMainLoop()\n")
     assert out[0] == "True True True True True"
     assert out[1] == "glemu.GL glemu.GL True True"
-    assert out[2] == "ImportError OpenGL.GL.ARB"
+    assert out[2] == "ImportError OpenGL.GL.images"
     assert sys.modules["OpenGL"] is real_opengl  # the test process's PyOpenGL is back
 
 

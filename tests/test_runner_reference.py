@@ -4,7 +4,6 @@
 Skipped with the reason when Xvfb, freeglut or PyOpenGL's GLX platform is not available."""
 from __future__ import annotations
 
-import shutil
 import subprocess
 import sys
 
@@ -14,10 +13,10 @@ from glut_harness import (
     DEMOS,
     HERE,
     WRAPPER,
-    Xvfb,
     differing,
     glemu_run,
     load_png,
+    pyopengl_glut_xvfb,
     reference_frame,
 )
 
@@ -28,22 +27,7 @@ pytestmark = pytest.mark.oracle
 SCRIPTS = HERE / "glut_scripts"
 
 
-@pytest.fixture(scope="module")
-def xvfb():
-    if shutil.which("Xvfb") is None:
-        pytest.skip("Xvfb is not installed")
-    try:
-        server = Xvfb()
-    except RuntimeError as exc:
-        pytest.skip(str(exc))
-    probe = subprocess.run([sys.executable, "-c", "from OpenGL.GLUT import glutInit; "
-                            "glutInit(['x'])"], env=server.env(), capture_output=True,
-                           text=True, timeout=30)
-    if probe.returncode != 0:
-        server.close()
-        pytest.skip(f"PyOpenGL's GLUT (freeglut, GLX) does not start: {probe.stderr[-300:]}")
-    yield server
-    server.close()
+xvfb = pytest.fixture(scope="module", name="xvfb")(pyopengl_glut_xvfb)
 
 
 # --------------------------------------------------------------------------- demos

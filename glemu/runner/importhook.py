@@ -9,15 +9,21 @@ A finder first on ``sys.meta_path`` answers every ``OpenGL`` and ``OpenGL.*`` im
 ``OpenGL.GL``                  :mod:`glemu.GL`
 ``OpenGL.GLU``                 :mod:`glemu.GLU`
 ``OpenGL.GLUT``                :mod:`glemu.GLUT`
-``OpenGL.GLUT.freeglut`` ...   glemu.GLUT's names (``special``, ``fonts`` too)
+``OpenGL.GLUT.freeglut`` ...   glemu.GLUT's names (``special``, ``fonts``, ``osx`` too)
+``OpenGL.GLU.quadrics`` ...    glemu.GLU's names (``projection``, ``tess``, ``glunurbs`` too)
 ``OpenGL.error``               :mod:`glemu.error`
 ``OpenGL.GL.shaders``          shader helpers that raise NotEmulatedError
 ``OpenGL.arrays`` (``vbo``)    :mod:`glemu.runner.opengl.arrays`
 ``OpenGL.version``,            PyOpenGL's small helper modules
 ``OpenGL.constants``, ...
+``OpenGL.GL.ARB.<ext>``,       made from the Khronos registry by
+``OpenGL.GL.<VENDOR>.<ext>``,  :mod:`glemu.runner.extension_modules`: PyOpenGL's names,
+``OpenGL.GL.VERSION.GL_x_y``,  glemu's functions (or NotEmulatedError-raising ones), and
+``OpenGL.raw.GL.*`` likewise   ``glInit<Ext>()`` answering from glemu's GL_EXTENSIONS
 =============================  ====================================================
 
-Any other ``OpenGL.*`` module raises ModuleNotFoundError saying glemu does not emulate it (an
+An extension or version the registry does not know, and any other ``OpenGL.*`` module, raises
+ModuleNotFoundError saying so (an
 ImportError, so ``try: import OpenGL.X`` / ``except ImportError`` works as with PyOpenGL
 missing a module).  PyOpenGL itself is never imported.
 """
@@ -39,6 +45,11 @@ ALIASES: dict[str, str] = {
     "OpenGL.GLUT.freeglut": "glemu.runner.opengl.glut_parts",
     "OpenGL.GLUT.special": "glemu.runner.opengl.glut_parts",
     "OpenGL.GLUT.fonts": "glemu.runner.opengl.glut_parts",
+    "OpenGL.GLUT.osx": "glemu.runner.opengl.glut_parts",
+    "OpenGL.GLU.projection": "glemu.runner.opengl.glu_parts",
+    "OpenGL.GLU.quadrics": "glemu.runner.opengl.glu_parts",
+    "OpenGL.GLU.tess": "glemu.runner.opengl.glu_parts",
+    "OpenGL.GLU.glunurbs": "glemu.runner.opengl.glu_parts",
     "OpenGL.error": "glemu.error",
     "OpenGL.GL.shaders": "glemu.runner.opengl.shaders",
     "OpenGL.arrays": "glemu.runner.opengl.arrays",
@@ -83,6 +94,49 @@ class _AliasLoader(importlib.abc.Loader):
                 setattr(module, tail, importlib.import_module(child))
 
 
+class _MadeLoader(importlib.abc.Loader):
+    """Hands back a module made for the ``OpenGL`` name (an extension or version module)."""
+
+    def __init__(self, make) -> None:
+        self._make = make
+
+    def create_module(self, spec):
+        return self._make()
+
+    def exec_module(self, module) -> None:
+        pass
+
+
+def _registry_spec(fullname: str):
+    """The spec of ``OpenGL.GL.<VENDOR>[.<name>]`` / ``OpenGL.raw[.GL[.<VENDOR>[.<name>]]]``,
+    None when ``fullname`` is not of that form; ModuleNotFoundError for a module of that form
+    the Khronos registry does not know."""
+    from glemu.runner import extension_modules as XM
+
+    parts = fullname.split(".")
+    raw = parts[1:2] == ["raw"]
+    if raw:
+        del parts[1]
+        if len(parts) < 3:                  # OpenGL.raw, OpenGL.raw.GL
+            if parts[1:] not in ([], ["GL"]):
+                return None
+            return importlib.machinery.ModuleSpec(
+                fullname, _MadeLoader(lambda: XM.make_package(fullname)), is_package=True)
+    if len(parts) not in (3, 4) or parts[1] != "GL" or parts[2] not in XM.vendors():
+        return None
+    if len(parts) == 3:
+        return importlib.machinery.ModuleSpec(
+            fullname, _MadeLoader(lambda: XM.make_package(fullname)), is_package=True)
+    vendor, name = parts[2], parts[3]
+    if not XM.known(vendor, name):
+        raise ModuleNotFoundError(
+            f"No module named {fullname!r}: the Khronos registry has no desktop GL "
+            f"{'version' if vendor == 'VERSION' else 'extension'} "
+            f"{XM.registry_key(vendor, name) or name!r}", name=fullname)
+    return importlib.machinery.ModuleSpec(
+        fullname, _MadeLoader(lambda: XM.make_module(fullname, vendor, name, raw)))
+
+
 class OpenGLFinder(importlib.abc.MetaPathFinder):
     """The meta path finder that maps the ``OpenGL`` package onto glemu."""
 
@@ -91,6 +145,9 @@ class OpenGLFinder(importlib.abc.MetaPathFinder):
             return None
         target_name = ALIASES.get(fullname)
         if target_name is None:
+            spec = _registry_spec(fullname)
+            if spec is not None:
+                return spec
             raise ModuleNotFoundError(
                 f"No module named {fullname!r}: glemu does not emulate it (glemu provides "
                 f"{', '.join(sorted(ALIASES))})", name=fullname)
