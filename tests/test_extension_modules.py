@@ -386,6 +386,25 @@ TOKEN_USES = {
         ("glTexGeni", ("GL_T", "GL_TEXTURE_GEN_MODE", "GL_REFLECTION_MAP_NV")),
         ("?glGetTexGeniv", ("GL_T", "GL_TEXTURE_GEN_MODE"))],
 }
+#: Ready for when GL_ARB_multitexture is listed (its feature is being added): unit 1 through the
+#: ARB names.  How many units there are is implementation-dependent (GL 2.1, section 2.7), so
+#: GL_TEXTURE2_ARB ... GL_TEXTURE31_ARB are left out of the comparison (UNCOMPARED).
+_COORDS = (0.25, 0.5, 2.0, 4.0)
+TOKEN_USES["GL_ARB_multitexture"] = [
+    ("glActiveTextureARB", ("GL_TEXTURE1_ARB",)), ("?glGetIntegerv", "GL_ACTIVE_TEXTURE_ARB"),
+    ("glClientActiveTextureARB", ("GL_TEXTURE1_ARB",)),
+    ("?glGetIntegerv", "GL_CLIENT_ACTIVE_TEXTURE_ARB"),
+    ("glGetIntegerv", ("GL_MAX_TEXTURE_UNITS_ARB",)),   # implementation-dependent: no answer
+] + [step for n in (1, 2, 3, 4) for t in "dfis"
+     for step in ((f"glMultiTexCoord{n}{t}ARB",
+                   ("GL_TEXTURE1_ARB", *[v if t in "df" else int(v * 4) for v in _COORDS[:n]])),
+                  ("?glGetFloatv", "GL_CURRENT_TEXTURE_COORDS"),
+                  (f"glMultiTexCoord{n}{t}vARB",
+                   ("GL_TEXTURE1_ARB", [v if t in "df" else int(v * 4) + 1 for v in _COORDS[:n]])),
+                  ("?glGetFloatv", "GL_CURRENT_TEXTURE_COORDS"))] + [
+    ("glActiveTextureARB", ("GL_TEXTURE0_ARB",)),
+    ("glClientActiveTextureARB", ("GL_TEXTURE0_ARB",))]
+UNCOMPARED = {"GL_ARB_multitexture": {f"GL_TEXTURE{i}_ARB" for i in range(2, 32)}}
 #: glemu's own extension: Mesa does not have it (tests/test_lighting_phong.py compares it with
 #: the lighting equation instead); here only that its tokens are accepted.
 GLEMU_ONLY = {"GL_WIN_phong_shading": [("glShadeModel", ("GL_PHONG_WIN",)),
@@ -405,10 +424,10 @@ def _tokens_used(uses) -> set[str]:
 def test_every_advertised_token_and_command_is_exercised():
     """The table grows with the list: an extension added to EXTENSIONS without a call for each
     of its tokens and commands fails here."""
-    assert set(TOKEN_USES) | set(GLEMU_ONLY) == set(X.EXTENSIONS)
-    for ext in X.EXTENSIONS:
+    assert set(X.EXTENSIONS) <= set(TOKEN_USES) | set(GLEMU_ONLY)
+    for ext in set(TOKEN_USES) | set(GLEMU_ONLY):
         enums, commands = REG.EXTENSIONS[ext]
-        used = _tokens_used((TOKEN_USES | GLEMU_ONLY)[ext])
+        used = _tokens_used((TOKEN_USES | GLEMU_ONLY)[ext]) | UNCOMPARED.get(ext, set())
         assert set(enums.split()) <= used, (ext, set(enums.split()) - used)
         assert set(commands.split()) <= used, (ext, set(commands.split()) - used)
 
@@ -439,7 +458,7 @@ def _run_uses(gl, module, uses) -> list:
     return out
 
 
-@pytest.mark.parametrize("ext", sorted(TOKEN_USES))
+@pytest.mark.parametrize("ext", sorted(set(TOKEN_USES) & set(X.EXTENSIONS)))
 def test_advertised_tokens_work_as_on_mesa(diff, ext):
     vendor, name = ext.split("_", 2)[1:]
     uses = TOKEN_USES[ext]

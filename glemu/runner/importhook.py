@@ -23,9 +23,8 @@ A finder first on ``sys.meta_path`` answers every ``OpenGL`` and ``OpenGL.*`` im
 =============================  ====================================================
 
 An extension or version the registry does not know, and any other ``OpenGL.*`` module, raises
-ModuleNotFoundError saying so (an
-ImportError, so ``try: import OpenGL.X`` / ``except ImportError`` works as with PyOpenGL
-missing a module).  PyOpenGL itself is never imported.
+ModuleNotFoundError saying so (an ImportError, so ``try: import OpenGL.X`` / ``except
+ImportError`` works as with PyOpenGL missing a module).  PyOpenGL itself is never imported.
 """
 from __future__ import annotations
 
