@@ -242,6 +242,7 @@ class Session:
         saved_default_rng = np.random.default_rng
         self.driver = RunDriver(self)
         config.CALLS_WITHOUT_CONTEXT = "ignore"  # as PyOpenGL: see glemu.config
+        _current.ctx = None  # the script starts with no context, as a process of its own does
         outcome = Outcome()
         _window.reset()
         old_driver = _core.set_driver(self.driver)
