@@ -228,13 +228,41 @@ def _check_image_format(fmt: int, gltype: int, base: int, what: str) -> None:
     PX.check_format_type(fmt, gltype, what)
 
 
+GL_PROXY_TEXTURE_1D = int(E.GL_PROXY_TEXTURE_1D)
+#: RGBA8 storage glemu will allocate for one level at most (llvmpipe's own limit: a larger
+#: proxy image is reported unsupported there too).
+MAX_LEVEL_BYTES = 1 << 30
+
+
+def proxy_image(ctx, target, level, internal, width, height, border, fmt, gltype,
+                what: str) -> None:
+    """glTexImage{1,2}D with GL_PROXY_TEXTURE_{1,2}D (section 3.8.11): the arguments are checked
+    as for the real target (the same errors), but no image is made - only the proxy level's
+    state is set: that of the image where glemu could create it, all zero where it could not
+    (too large for its level or for memory), which is not an error."""
+    level, width, height, border = int(level), int(width), int(height), int(border)
+    base = internal_base(internal)
+    _check_image_format(fmt, gltype, base, what)
+    if level < 0 or level >= MAX_LEVELS:
+        raise invalid_value(f"texture level {level}")
+    if width < 0 or height < 0:
+        raise invalid_value("negative texture width or height")
+    if border not in (0, 1):
+        raise invalid_value(f"texture border {border}")
+    limit = (MAX_TEXTURE_SIZE >> level) + 2 * border
+    fits = width <= limit and height <= limit and width * height * 4 <= MAX_LEVEL_BYTES
+    ctx.state.proxy_levels[(int(target), level)] = (
+        TextureImage(width, height, int(internal), base, None, border) if fits else None)
+
+
 def tex_image_2d(ctx, target, level, internal, width, height, border, fmt, gltype,
                  image) -> None:
     """glTexImage2D: ``image`` is the unpacked client image (or None: undefined texels, zero
     here)."""
     t = int(target)
     if t == GL_PROXY_TEXTURE_2D:
-        raise NotEmulatedError("glTexImage2D(GL_PROXY_TEXTURE_2D)")
+        return proxy_image(ctx, t, level, internal, width, height, border, fmt, gltype,
+                           "glTexImage2D")
     if t not in (GL_TEXTURE_2D, GL_TEXTURE_1D) and t not in _OTHER_TARGETS \
             and not _is_cube_face(t):
         raise invalid_enum(f"glTexImage2D target 0x{t:X}")
@@ -249,8 +277,9 @@ def tex_image_2d(ctx, target, level, internal, width, height, border, fmt, gltyp
 def tex_image_1d(ctx, target, level, internal, width, border, fmt, gltype, image) -> None:
     """glTexImage1D (section 3.8.1): a one-row image; ``image`` as for glTexImage2D."""
     t = int(target)
-    if t == int(E.GL_PROXY_TEXTURE_1D):
-        raise NotEmulatedError("glTexImage1D(GL_PROXY_TEXTURE_1D)")
+    if t == GL_PROXY_TEXTURE_1D:
+        return proxy_image(ctx, t, level, internal, width, 1, border, fmt, gltype,
+                           "glTexImage1D")
     if t != GL_TEXTURE_1D:
         raise invalid_enum(f"glTexImage1D target 0x{t:X}")
     _store_image(ctx, t, level, internal, width, 1, border, fmt, gltype, image, "glTexImage1D")
@@ -533,9 +562,8 @@ _SIZES = {  # base -> component sizes that are 8
 
 def get_tex_level_parameter(ctx, target, level, pname) -> tuple:
     t = int(target)
-    if t not in _TARGETS:
-        if t in (GL_PROXY_TEXTURE_2D, int(E.GL_PROXY_TEXTURE_1D)):
-            raise NotEmulatedError("proxy textures")
+    proxy = t in (GL_PROXY_TEXTURE_2D, GL_PROXY_TEXTURE_1D)
+    if t not in _TARGETS and not proxy:
         raise invalid_enum(f"texture target 0x{t:X}")
     level = int(level)
     if level < 0 or level >= MAX_LEVELS:
@@ -543,9 +571,18 @@ def get_tex_level_parameter(ctx, target, level, pname) -> tuple:
     name = _LEVEL_P.get(int(pname))
     if name is None:
         raise invalid_enum(f"texture level parameter 0x{int(pname):X}")
-    img = bound(ctx, t).levels.get(level)
+    failed = False
+    if proxy:
+        failed = ctx.state.proxy_levels.get((t, level), False) is None
+        img = ctx.state.proxy_levels.get((t, level))
+    else:
+        img = bound(ctx, t).levels.get(level)
     if name == "GL_TEXTURE_INTERNAL_FORMAT":
-        return (img.internal_format if img is not None else 1,)
+        # A level without an image: Table 6.18's initial value, 1.  A proxy level whose image
+        # was unsupported: the specification zeroes its sizes only; GL_RGBA, as Mesa clears it.
+        if img is None:
+            return (int(E.GL_RGBA) if failed else 1,)
+        return (img.internal_format,)
     if img is None:
         return (0,)
     if name == "GL_TEXTURE_WIDTH":

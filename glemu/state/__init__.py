@@ -72,6 +72,9 @@ class GLState:
     eval: EvalState = field(default_factory=EvalState)
     maps: Maps = field(default_factory=Maps)
     multisample: bool = True
+    #: The state of the proxy targets' levels, {(GL_PROXY_TEXTURE_1D / _2D, level): image},
+    #: images without texels (section 3.8.11); not attribute state, so never pushed.
+    proxy_levels: dict = field(default_factory=dict)
     #: Bumped whenever per-fragment state changes (fog, alpha reference, env colour ...).
     fragment_serial: int = 0
 
