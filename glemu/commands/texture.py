@@ -201,14 +201,20 @@ def to_texels(rgba: np.ndarray, base: int) -> np.ndarray:
     return out
 
 
-def _check_level_size(level: int, width: int, height: int, border: int) -> None:
+def _level_limit(level: int, width: int, height: int, border: int) -> int:
+    """The argument errors of an image specification (GL_INVALID_VALUE), the same for proxy
+    targets; returns the largest width / height the level takes."""
     if level < 0 or level >= MAX_LEVELS:
         raise invalid_value(f"texture level {level}")
     if width < 0 or height < 0:
         raise invalid_value("negative texture width or height")
     if border not in (0, 1):
         raise invalid_value(f"texture border {border}")
-    limit = (MAX_TEXTURE_SIZE >> level) + 2 * border
+    return (MAX_TEXTURE_SIZE >> level) + 2 * border
+
+
+def _check_level_size(level: int, width: int, height: int, border: int) -> None:
+    limit = _level_limit(level, width, height, border)
     if width > limit or height > limit:
         raise invalid_value(f"a {width}x{height} image is too large for level {level}")
     if border:
@@ -243,13 +249,7 @@ def proxy_image(ctx, target, level, internal, width, height, border, fmt, gltype
     level, width, height, border = int(level), int(width), int(height), int(border)
     base = internal_base(internal)
     _check_image_format(fmt, gltype, base, what)
-    if level < 0 or level >= MAX_LEVELS:
-        raise invalid_value(f"texture level {level}")
-    if width < 0 or height < 0:
-        raise invalid_value("negative texture width or height")
-    if border not in (0, 1):
-        raise invalid_value(f"texture border {border}")
-    limit = (MAX_TEXTURE_SIZE >> level) + 2 * border
+    limit = _level_limit(level, width, height, border)
     fits = width <= limit and height <= limit and width * height * 4 <= MAX_LEVEL_BYTES
     ctx.state.proxy_levels[(int(target), level)] = (
         TextureImage(width, height, int(internal), base, None, border) if fits else None)
