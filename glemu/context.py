@@ -151,7 +151,7 @@ class Context:
         self.renderer.state = self.state
         self.select_feedback = SelectFeedbackState()
         self.renderer.capture = None
-        self.renderer._uploaded = [None, None, None]
+        self.renderer._uploaded = [None, None, None, None]
         self.renderer.pipeline.invalidate()
         for lst in self.lists.values():
             lst.release()
@@ -314,6 +314,9 @@ class Context:
             last = rec.last_normal(), rec.last_color(), rec.last_tex(), rec.last_edge()
         n, c, t, cur.edge_flag = last
         cur.normal, cur.texcoord = n, t
+        multi = rec.last_mtex()
+        if multi is not None:
+            cur.multi_texcoords[:] = multi
         if c != cur.color:
             cur.color = c
             self.color_changed()
@@ -379,6 +382,7 @@ class Context:
         # GL_COMPILE_AND_EXECUTE: the chunk is also drawn now, exactly as immediate mode.
         executed = rec.snapshot() if builder.executes else None
         n_, c_, t_ = rec.last_normal(), rec.last_color(), rec.last_tex()
+        m_ = rec.last_mtex()
         has_geometry = bool(rec.runs)
         if has_geometry:
             # (no palette: modelview commands never join a batch while compiling)
@@ -393,6 +397,10 @@ class Context:
         for name, value in (("normal", n_), ("color", c_), ("texcoord", t_)):
             if not np.isnan(value[0]):
                 current[name] = tuple(value)
+        if m_ is not None:
+            multi = {u: tuple(v) for u, v in enumerate(m_, start=1) if not np.isnan(v[0])}
+            if multi:
+                current["multi"] = multi
         if current:
             builder.items.append(("current", current))
         rec.reset()
@@ -403,6 +411,8 @@ class Context:
                 rec.normal[0] = cur.normal
             rec.base_color, rec.base_tex = cur.color, cur.texcoord
             rec.base_edge = cur.edge_flag
+            if rec.base_mtex is not None:
+                rec.base_mtex = list(cur.multi_texcoords)
             self._draw_batch(fill_normal=cur.normal)
         rec.open = True
         rec.normal[0], rec.base_color, rec.base_tex = DL.NAN3, DL.NAN4, DL.NAN4
@@ -467,7 +477,7 @@ class Context:
         finally:
             self.list_depth -= 1
 
-    def set_current(self, normal=None, color=None, texcoord=None) -> None:
+    def set_current(self, normal=None, color=None, texcoord=None, multi=None) -> None:
         """Make values current as glNormal / glColor / glTexCoord would (section 2.7): into the
         pending batch while one is open (its later vertices use them, and the flush makes the
         last ones current), else into the state."""
@@ -480,15 +490,26 @@ class Context:
                 rec.color_ev.extend((at, *color))
             if texcoord is not None:
                 rec.tex_ev.extend((at, *texcoord))
+            for unit, value in (multi or {}).items():
+                rec.multi_tex(unit, value, self.multi_base())
             return
         cur = self.state.current
         if normal is not None:
             cur.normal = tuple(normal)
         if texcoord is not None:
             cur.texcoord = tuple(texcoord)
+        for unit, value in (multi or {}).items():
+            cur.multi_texcoords[unit - 1] = tuple(value)
         if color is not None:
             cur.color = tuple(color)
             self.color_changed()
+
+    def multi_base(self) -> list:
+        """What a batch's coordinates of sets 1 .. 7 start from (ImmediateRecorder.multi_tex):
+        the current ones, or NaN (inherited at execution) while compiling a list."""
+        if self.compiling is not None:
+            return [DL.NAN4] * 7
+        return self.state.current.multi_texcoords
 
     def join_geometry(self, item: DL.GeometryItem) -> bool:
         """Add a small compiled geometry item (a display list's, a GLU quadric's, a GLUT shape's)
@@ -521,8 +542,7 @@ class Context:
     def _draw_geometry_item(self, item: DL.GeometryItem) -> None:
         cur = self.state.current
         if item.inherit:
-            filled = DL.fill_inherited(item, {"normal": cur.normal, "color": cur.color,
-                                              "texcoord": cur.texcoord})
+            filled = DL.fill_inherited(item, DL.current_values(cur))
             if filled is not None:
                 item.source.rewrite_vertices(filled)
         if item.material_inherit is not None:

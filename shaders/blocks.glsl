@@ -72,3 +72,43 @@ layout(std140) uniform Palette {
     PaletteEntry u_palette[PALETTE_SIZE];
 };
 #endif
+
+#if defined(TEXTURE) && TEX_UNITS > 1
+// Texture units 1 .. TEX_UNITS - 1 (unit 0's state is in Transform and Fragment).  Layout:
+// glemu/render/uniforms.py units_block.
+struct TextureUnit {
+    mat4 matrix;            // the top of the unit's texture matrix stack
+    vec4 object_plane[4];   // GL_OBJECT_PLANE of S, T, R, Q
+    vec4 eye_plane[4];      // GL_EYE_PLANE of S, T, R, Q (already times the inverse modelview)
+    vec4 env_color;         // GL_TEXTURE_ENV_COLOR
+};
+
+layout(std140) uniform Units {
+    TextureUnit u_unit[TEX_UNITS - 1];
+};
+
+mat4 glemu_texture_matrix(int unit) {
+    return unit == 0 ? u_texture_matrix : u_unit[unit - 1].matrix;
+}
+
+vec4 glemu_texgen_plane(bool eye, int unit, int i) {
+    if (unit == 0) return eye ? u_texgen_eye[i] : u_texgen_object[i];
+    return eye ? u_unit[unit - 1].eye_plane[i] : u_unit[unit - 1].object_plane[i];
+}
+
+vec4 glemu_env_color(int unit) {
+    return unit == 0 ? u_tex_env_color : u_unit[unit - 1].env_color;
+}
+#else
+mat4 glemu_texture_matrix(int unit) {
+    return u_texture_matrix;
+}
+
+vec4 glemu_texgen_plane(bool eye, int unit, int i) {
+    return eye ? u_texgen_eye[i] : u_texgen_object[i];
+}
+
+vec4 glemu_env_color(int unit) {
+    return u_tex_env_color;
+}
+#endif

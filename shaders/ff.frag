@@ -1,6 +1,6 @@
 // Fragment stage: face selection for two-sided lighting, per-fragment lighting (GL_PHONG_WIN),
 // polygon stipple (3.5.5), texture environment (section 3.8.13), colour sum (3.9), fog (3.10), alpha test (4.1.4).
-#if defined(TEX_CLAMP) && (TEX_CLAMP & 4) != 0
+#ifdef TEX_LOD
 #extension GL_ARB_texture_query_lod : enable
 #endif
 #include "blocks.glsl"
@@ -11,8 +11,16 @@
 in Varyings { GLEMU_VARYINGS } v_in;
 out vec4 frag_color;
 
-#ifdef TEXTURE_2D
-uniform sampler2D u_texture0;
+#ifdef TEXTURE
+// Texture unit i samples u_texture[i]; its codes (glemu/render/shader_key.py) are entries of
+// these constant arrays: TEX_ENV 0 (unit disabled) 1 REPLACE 2 MODULATE 3 DECAL 4 BLEND 5 ADD;
+// TEX_FORMAT 1 ALPHA 2 LUMINANCE 3 LUMINANCE_ALPHA 4 INTENSITY 5 RGB 6 RGBA; TEX_CLAMP the
+// GL_CLAMP work (glemu_texture_lookup); TEX_1D 1 for a GL_TEXTURE_1D texture.
+uniform sampler2D u_texture[TEX_UNITS];
+const int TEX_ENV[TEX_UNITS] = int[TEX_UNITS](TEX_ENVS);
+const int TEX_FORMAT[TEX_UNITS] = int[TEX_UNITS](TEX_FORMATS);
+const int TEX_CLAMP[TEX_UNITS] = int[TEX_UNITS](TEX_CLAMPS);
+const int TEX_1D[TEX_UNITS] = int[TEX_UNITS](TEX_1DS);
 #endif
 #ifdef PIXEL_RECT
 // glBitmap (PIXEL_RECT 1) and glDrawPixels (2): the fragments of a pixel rectangle drawn by
@@ -93,72 +101,69 @@ bool glemu_front_facing() {
 #endif
 }
 
-#ifdef TEXTURE_2D
-// Texture functions of Table 3.22 (GL 2.1).  TEX_FORMAT: 1 ALPHA, 2 LUMINANCE, 3
-// LUMINANCE_ALPHA, 4 INTENSITY, 5 RGB, 6 RGBA.  TEX_ENV: 1 REPLACE, 2 MODULATE, 3 DECAL,
-// 4 BLEND, 5 ADD.
-vec4 glemu_texture_env(vec4 cf, vec4 t) {
+#ifdef TEXTURE
+// Texture functions of Table 3.22 (GL 2.1) for texture unit ``unit``: ``cf`` is the colour
+// the previous unit produced (the primary colour for unit 0, section 3.8.13), ``t`` the texel.
+vec4 glemu_texture_env(int unit, vec4 cf, vec4 t) {
+    int format = TEX_FORMAT[unit];
+    int env = TEX_ENV[unit];
     vec3 ct; float at;
-    bool has_rgb = TEX_FORMAT != 1;
-    bool has_alpha = TEX_FORMAT == 1 || TEX_FORMAT == 3 || TEX_FORMAT == 4 || TEX_FORMAT == 6;
-    if (TEX_FORMAT == 1) { ct = vec3(0.0); at = t.a; }
-    else if (TEX_FORMAT == 2) { ct = t.rrr; at = 1.0; }
-    else if (TEX_FORMAT == 3) { ct = t.rrr; at = t.a; }
-    else if (TEX_FORMAT == 4) { ct = t.rrr; at = t.r; }
-    else if (TEX_FORMAT == 5) { ct = t.rgb; at = 1.0; }
+    bool has_rgb = format != 1;
+    bool has_alpha = format == 1 || format == 3 || format == 4 || format == 6;
+    if (format == 1) { ct = vec3(0.0); at = t.a; }
+    else if (format == 2) { ct = t.rrr; at = 1.0; }
+    else if (format == 3) { ct = t.rrr; at = t.a; }
+    else if (format == 4) { ct = t.rrr; at = t.r; }
+    else if (format == 5) { ct = t.rgb; at = 1.0; }
     else { ct = t.rgb; at = t.a; }
     vec3 c = cf.rgb; float a = cf.a;
-#if TEX_ENV == 1
-    if (has_rgb) c = ct;
-    if (has_alpha) a = at;
-#elif TEX_ENV == 2
-    if (has_rgb) c = cf.rgb * ct;
-    if (has_alpha) a = cf.a * at;
-#elif TEX_ENV == 3
-    if (TEX_FORMAT == 5) c = ct;
-    else if (TEX_FORMAT == 6) c = mix(cf.rgb, ct, at);
-#elif TEX_ENV == 4
-    if (has_rgb) c = mix(cf.rgb, u_tex_env_color.rgb, ct);
-    if (TEX_FORMAT == 4) a = mix(cf.a, u_tex_env_color.a, at);
-    else if (has_alpha) a = cf.a * at;
-#elif TEX_ENV == 5
-    if (has_rgb) c = clamp(cf.rgb + ct, 0.0, 1.0);
-    if (TEX_FORMAT == 4) a = clamp(cf.a + at, 0.0, 1.0);
-    else if (has_alpha) a = cf.a * at;
-#endif
+    if (env == 1) {
+        if (has_rgb) c = ct;
+        if (has_alpha) a = at;
+    } else if (env == 2) {
+        if (has_rgb) c = cf.rgb * ct;
+        if (has_alpha) a = cf.a * at;
+    } else if (env == 3) {
+        if (format == 5) c = ct;
+        else if (format == 6) c = mix(cf.rgb, ct, at);
+    } else if (env == 4) {
+        vec4 cc = glemu_env_color(unit);
+        if (has_rgb) c = mix(cf.rgb, cc.rgb, ct);
+        if (format == 4) a = mix(cf.a, cc.a, at);
+        else if (has_alpha) a = cf.a * at;
+    } else if (env == 5) {
+        if (has_rgb) c = clamp(cf.rgb + ct, 0.0, 1.0);
+        if (format == 4) a = clamp(cf.a + at, 0.0, 1.0);
+        else if (has_alpha) a = cf.a * at;
+    }
     return vec4(c, a);
 }
 
-// The texel lookup of section 3.8.8.  TEX_CLAMP (glemu/render/textures.py clamp_code): bits 0
-// and 1 emulate GL_CLAMP with a linear filter on s and t (clamp to [0, 1], then the sampler's
-// GL_CLAMP_TO_BORDER reads the border colour half a texel outside); bit 2: mipmapped, the level
-// of detail from the unclamped coordinates (the driver's own, queried, where it can be).
-vec4 glemu_texture_lookup(vec4 tc) {
-#ifdef TEX_1D
-    tc.y = 0.5 * tc.w;  // GL_TEXTURE_1D: one row, only s (and q) count
-#endif
-#if TEX_CLAMP == 0
-    return textureProj(u_texture0, tc);
-#else
+// The texel lookup of section 3.8.8 on unit ``unit`` (sampler ``s``).  TEX_CLAMP
+// (glemu/render/textures.py clamp_code): bits 0 and 1 emulate GL_CLAMP with a linear filter on
+// s and t (clamp to [0, 1], then the sampler's GL_CLAMP_TO_BORDER reads the border colour half
+// a texel outside); bit 2: mipmapped, the level of detail from the unclamped coordinates (the
+// driver's own, queried, where it can be).
+vec4 glemu_texture_lookup(int unit, sampler2D s, vec4 tc) {
+    if (TEX_1D[unit] != 0) tc.y = 0.5 * tc.w;  // GL_TEXTURE_1D: one row, only s (and q) count
+    int code = TEX_CLAMP[unit];
+    if (code == 0) return textureProj(s, tc);
     vec2 st = tc.xy / tc.w;
     vec2 c = st;
-#if (TEX_CLAMP & 1) != 0
-    c.x = clamp(c.x, 0.0, 1.0);
-#endif
-#if (TEX_CLAMP & 2) != 0
-    c.y = clamp(c.y, 0.0, 1.0);
-#endif
-#if (TEX_CLAMP & 4) != 0
-#ifdef GL_ARB_texture_query_lod
-    return textureLod(u_texture0, c, textureQueryLOD(u_texture0, st).y);
+    if ((code & 1) != 0) c.x = clamp(c.x, 0.0, 1.0);
+    if ((code & 2) != 0) c.y = clamp(c.y, 0.0, 1.0);
+    if ((code & 4) == 0) return texture(s, c);
+#if defined(TEX_LOD) && defined(GL_ARB_texture_query_lod)
+    return textureLod(s, c, textureQueryLOD(s, st).y);
 #else
-    return textureGrad(u_texture0, c, dFdx(st), dFdy(st));
-#endif
-#else
-    return texture(u_texture0, c);
-#endif
+    return textureGrad(s, c, dFdx(st), dFdy(st));
 #endif
 }
+
+// Texture unit i's step of the chain (section 3.8.13), in unit order.
+#define GLEMU_TEXTURE_UNIT(i) \
+    if (TEX_ENV[i] != 0) \
+        color = glemu_texture_env(i, color, glemu_texture_lookup(i, u_texture[i], v_in.texcoord[i]));
 #endif
 
 #if defined(LIGHTING) && defined(PHONG)
@@ -235,8 +240,29 @@ void main() {
     gl_FragDepth = u_pixel_depth.x;
 #endif
     vec4 color = primary;
-#ifdef TEXTURE_2D
-    color = glemu_texture_env(color, glemu_texture_lookup(v_in.texcoord));
+#ifdef TEXTURE
+    GLEMU_TEXTURE_UNIT(0)
+#if TEX_UNITS > 1
+    GLEMU_TEXTURE_UNIT(1)
+#endif
+#if TEX_UNITS > 2
+    GLEMU_TEXTURE_UNIT(2)
+#endif
+#if TEX_UNITS > 3
+    GLEMU_TEXTURE_UNIT(3)
+#endif
+#if TEX_UNITS > 4
+    GLEMU_TEXTURE_UNIT(4)
+#endif
+#if TEX_UNITS > 5
+    GLEMU_TEXTURE_UNIT(5)
+#endif
+#if TEX_UNITS > 6
+    GLEMU_TEXTURE_UNIT(6)
+#endif
+#if TEX_UNITS > 7
+    GLEMU_TEXTURE_UNIT(7)
+#endif
 #endif
 #ifdef SEPARATE_SPECULAR
     color.rgb = clamp(color.rgb + secondary.rgb, 0.0, 1.0);

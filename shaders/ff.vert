@@ -10,6 +10,9 @@ in vec4 in_position;
 in vec3 in_normal;
 in vec4 in_color;
 in vec4 in_texcoord;
+#if defined(TEXTURE) && TEX_UNITS > 1
+in vec4 in_multi_texcoord[TEX_UNITS - 1];  // texture coordinate sets 1 .. TEX_UNITS - 1
+#endif
 #ifdef PER_VERTEX_MATERIAL
 in vec4 in_mat_front_ambient;
 in vec4 in_mat_front_diffuse;
@@ -107,24 +110,38 @@ Material glemu_vertex_material(int face) {
 #endif
 }
 
+#ifdef TEXTURE
+// The texture coordinates of set ``unit`` this vertex was specified with (section 2.7).
+vec4 glemu_in_texcoord(int unit) {
+#if TEX_UNITS > 1
+    if (unit > 0) return in_multi_texcoord[unit - 1];
+#endif
+    return in_texcoord;
+}
+#endif
+
 #ifdef TEXGEN
+// TEXGEN_MODES: per unit the codes of S, T, R, Q (glemu/render/shader_key.py texgen_codes).
+const int TEXGEN_MODE[4 * TEX_UNITS] = int[4 * TEX_UNITS](TEXGEN_MODES);
+
 // Texture coordinate generation (section 2.11.4), as Mesa's ffvertex_prog.c builds it.
 // ``mode``: 1 GL_OBJECT_LINEAR, 2 GL_EYE_LINEAR, 3 GL_SPHERE_MAP, 4 GL_REFLECTION_MAP,
 // 5 GL_NORMAL_MAP; 0 keeps the current coordinate.
-float glemu_texgen(int mode, int i, vec4 eye, vec3 n, vec3 r, vec2 sphere, float current) {
-    if (mode == 1) return dot(u_texgen_object[i], in_position);
-    if (mode == 2) return dot(u_texgen_eye[i], eye);
+float glemu_texgen(int mode, int unit, int i, vec4 eye, vec3 n, vec3 r, vec2 sphere,
+                   float current) {
+    if (mode == 1) return dot(glemu_texgen_plane(false, unit, i), in_position);
+    if (mode == 2) return dot(glemu_texgen_plane(true, unit, i), eye);
     if (mode == 3) return sphere[i];
     if (mode == 4) return r[i];
     if (mode == 5) return n[i];
     return current;
 }
 
-vec4 glemu_texgen_coords(vec4 eye) {
+vec4 glemu_texgen_coords(int unit, vec4 eye) {
     vec3 n = vec3(0.0);
     vec3 r = vec3(0.0);
     vec2 sphere = vec2(0.0);
-#if TEXGEN_S >= 3 || TEXGEN_T >= 3 || TEXGEN_R >= 3
+#ifdef TEXGEN_NORMAL
     n = glemu_eye_normal();
     vec3 u = normalize(eye.xyz);
     float nu = dot(n, u);
@@ -133,11 +150,12 @@ vec4 glemu_texgen_coords(vec4 eye) {
     float inv_m = inversesqrt(dot(m, m)) * 0.5;
     sphere = r.xy * inv_m + 0.5;
 #endif
-    vec4 tc = in_texcoord;
-    return vec4(glemu_texgen(TEXGEN_S, 0, eye, n, r, sphere, tc.x),
-                glemu_texgen(TEXGEN_T, 1, eye, n, r, sphere, tc.y),
-                glemu_texgen(TEXGEN_R, 2, eye, n, r, sphere, tc.z),
-                glemu_texgen(TEXGEN_Q, 3, eye, n, r, sphere, tc.w));
+    vec4 tc = glemu_in_texcoord(unit);
+    int k = 4 * unit;
+    return vec4(glemu_texgen(TEXGEN_MODE[k], unit, 0, eye, n, r, sphere, tc.x),
+                glemu_texgen(TEXGEN_MODE[k + 1], unit, 1, eye, n, r, sphere, tc.y),
+                glemu_texgen(TEXGEN_MODE[k + 2], unit, 2, eye, n, r, sphere, tc.z),
+                glemu_texgen(TEXGEN_MODE[k + 3], unit, 3, eye, n, r, sphere, tc.w));
 }
 #endif
 
@@ -199,8 +217,17 @@ void main() {
     v_out.front2 = vec4(0.0);
     v_out.back2 = vec4(0.0);
 #endif
+#ifdef TEXTURE
+    // Each unit's coordinates, generated (section 2.11.4) and transformed by its own texture
+    // matrix (section 2.11.2).
+    for (int unit = 0; unit < TEX_UNITS; ++unit) {
 #ifdef TEXGEN
-    v_out.texcoord = u_texture_matrix * glemu_texgen_coords(eye);
+        vec4 tc = glemu_texgen_coords(unit, eye);
+#else
+        vec4 tc = glemu_in_texcoord(unit);
+#endif
+        v_out.texcoord[unit] = glemu_texture_matrix(unit) * tc;
+    }
 #else
     v_out.texcoord = u_texture_matrix * in_texcoord;
 #endif

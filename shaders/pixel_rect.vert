@@ -7,7 +7,11 @@
 uniform vec4 u_rect;
 uniform vec2 u_window;
 uniform vec4 u_raster_color;
+#ifdef TEXTURE
+uniform vec4 u_raster_texcoord[TEX_UNITS];  // each unit's raster texture coordinates
+#else
 uniform vec4 u_raster_texcoord;
+#endif
 
 out Varyings { GLEMU_VARYINGS } v_out;
 out vec2 v_pixel_uv;  // 0 .. 1 over the rectangle, as Mesa's quad's texture coordinates
@@ -25,7 +29,11 @@ void main() {
     v_out.back = c;
     v_out.front2 = vec4(0.0);
     v_out.back2 = vec4(0.0);
+#ifdef TEXTURE
+    for (int unit = 0; unit < TEX_UNITS; ++unit) v_out.texcoord[unit] = u_raster_texcoord[unit];
+#else
     v_out.texcoord = u_raster_texcoord;
+#endif
     v_out.fogcoord = 0.0;  // Mesa's fog coordinate for pixel rectangles
     v_out.eye_pos = vec3(0.0);
     v_out.eye_normal = vec3(0.0, 0.0, 1.0);

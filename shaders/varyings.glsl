@@ -23,12 +23,17 @@
 #else
 #define GLEMU_POINT_VARYINGS
 #endif
+#ifdef TEXTURE
+#define GLEMU_TEXCOORD_VARYINGS vec4 texcoord[TEX_UNITS];  /* per texture unit */
+#else
+#define GLEMU_TEXCOORD_VARYINGS vec4 texcoord;
+#endif
 #define GLEMU_VARYINGS \
     SHADE vec4 front;       /* lit front colour, or the vertex colour when unlit */ \
     SHADE vec4 back;        /* lit back colour (two-sided lighting) */ \
     SHADE vec4 front2;      /* separate specular colour, front */ \
     SHADE vec4 back2;       /* separate specular colour, back */ \
-    vec4 texcoord; \
+    GLEMU_TEXCOORD_VARYINGS \
     float fogcoord; \
     vec3 eye_pos;           /* GL_PHONG_WIN */ \
     vec3 eye_normal;        /* GL_PHONG_WIN */ \

@@ -127,7 +127,8 @@ class MesaReference:
     def _isolated(self, draw_fn: Callable[[], None]) -> None:
         GL.glPushAttrib(GL.GL_ALL_ATTRIB_BITS)
         GL.glPushClientAttrib(GL.GL_CLIENT_ALL_ATTRIB_BITS)
-        for mode in (GL.GL_PROJECTION, GL.GL_TEXTURE, GL.GL_MODELVIEW):
+        self._texture_units(push=True)
+        for mode in (GL.GL_PROJECTION, GL.GL_MODELVIEW):
             GL.glMatrixMode(mode)
             GL.glPushMatrix()
             GL.glLoadIdentity()
@@ -140,7 +141,8 @@ class MesaReference:
         try:
             draw_fn()
         finally:
-            for mode in (GL.GL_PROJECTION, GL.GL_TEXTURE, GL.GL_MODELVIEW):
+            self._texture_units(push=False)
+            for mode in (GL.GL_PROJECTION, GL.GL_MODELVIEW):
                 GL.glMatrixMode(mode)
                 GL.glPopMatrix()
             GL.glPopClientAttrib()
@@ -148,6 +150,22 @@ class MesaReference:
             err = GL.glGetError()
             if err != GL.GL_NO_ERROR:
                 raise RuntimeError(f"GL error 0x{err:x} while drawing")
+
+    @staticmethod
+    def _texture_units(push: bool) -> None:
+        """Every texture unit's matrix pushed (and made the identity, the unit's current
+        coordinates the initial ones) or popped: the matrix stacks and current values are in
+        no attribute group."""
+        for unit in range(GL.glGetIntegerv(GL.GL_MAX_TEXTURE_UNITS)):
+            GL.glActiveTexture(GL.GL_TEXTURE0 + unit)
+            GL.glMatrixMode(GL.GL_TEXTURE)
+            if push:
+                GL.glPushMatrix()
+                GL.glLoadIdentity()
+                GL.glMultiTexCoord4f(GL.GL_TEXTURE0 + unit, 0.0, 0.0, 0.0, 1.0)
+            else:
+                GL.glPopMatrix()
+        GL.glActiveTexture(GL.GL_TEXTURE0)
 
     def render(self, draw_fn: Callable[[], None],
                clear_color=(0.0, 0.0, 0.0, 0.0)) -> np.ndarray:

@@ -16,6 +16,7 @@ from glemu.geometry.client_arrays import ClientArrays, as_raw, buffer_offset
 from glemu.geometry.primitives import PRIMITIVE_MODES
 from glemu.GL import _immediate as IM
 from glemu.GL._immediate import _ctx
+from glemu.GL._multitexture import glMultiTexCoord4f
 
 
 def _client(ctx) -> ClientArrays:
@@ -285,9 +286,11 @@ def glArrayElement(i):
     i = int(i)
     if ca.edge.enabled:
         IM.glEdgeFlag(bool(ca.edge.fetch(i, 1, False)[0, 0]))
-    if ca.texcoord.enabled:
-        t = ca.texcoord.fetch(i, 1, False)[0]
-        IM.glTexCoord4f(*(list(t) + [0.0, 0.0, 1.0][len(t) - 1:] if len(t) < 4 else t))
+    for unit, ptr in enumerate(ca.texcoords):  # every coordinate set (section 2.8)
+        if ptr.enabled:
+            t = ptr.fetch(i, 1, False)[0]
+            t = list(t) + [0.0, 0.0, 1.0][len(t) - 1:] if len(t) < 4 else t
+            glMultiTexCoord4f(int(E.GL_TEXTURE0) + unit, *t)
     if ca.color.enabled:
         c = ca.color.fetch(i, 1, True)[0]
         IM.glColor4f(*(tuple(c) + (1.0,) if len(c) == 3 else tuple(c)))
@@ -369,7 +372,7 @@ def glBufferData(target, size, data=None, usage=None):
     ca = ctx.client
     old = ca.buffers.get(b)
     ca.buffers[b] = store
-    for ptr in (ca.vertex, ca.normal, ca.color, ca.texcoord, ca.edge):
+    for ptr in (ca.vertex, ca.normal, ca.color, *ca.texcoords, ca.edge):
         if ptr.buffer == b and ptr.raw is old:
             ptr.raw = store
 

@@ -61,23 +61,6 @@ def glBindTexture(target, texture):
     return _ctx().call("glBindTexture", TX.bind_texture, int(target), int(texture))
 
 
-def glActiveTexture(texture):
-    """Only texture unit 0 is emulated (GL_MAX_TEXTURE_UNITS is 1)."""
-    ctx = _ctx()
-    unit = int(texture) - int(E.GL_TEXTURE0)
-    return ctx.call("glActiveTexture", _active_texture, unit)
-
-
-def _active_texture(ctx, unit: int) -> None:
-    from glemu.commands.errors import invalid_enum
-    from glemu.error import NotEmulatedError
-
-    if 0 < unit < 32:
-        raise NotEmulatedError(f"glActiveTexture(GL_TEXTURE{unit})", "one texture unit only")
-    if unit != 0:
-        raise invalid_enum("texture unit")
-
-
 # -- images ------------------------------------------------------------------------------------------
 def glTexImage2D(target, level, internalformat, width, height, border, format, type,
                  pixels=None):

@@ -42,6 +42,7 @@ _SIGNATURES: dict[str, tuple] = {
     "glPolygonMode": (_u, _u),
     "glHint": (_u, _u),
     "glFlush": (),
+    "glVertexAttrib4f": (_u, _f, _f, _f, _f),
     "glFinish": (),
     "glPixelStorei": (_u, _i),
     "glReadPixels": (_i, _i, _i, _i, _u, _u, _p),

@@ -55,6 +55,9 @@ def push_attrib(ctx, mask: int) -> None:
         saved["viewport"] = {f: getattr(s.transform, f) for f in _VIEWPORT_FIELDS}
     if mask & int(E.GL_ENABLE_BIT):
         saved["enables"] = {cap: get(s) for cap, (get, _set) in EN.CAPABILITIES.items()}
+        # every texture unit's enables, not only the active unit's (Tables 6.20, 6.22)
+        saved["unit_enables"] = [(u.enabled_1d, u.enabled_2d, u.gen_enabled)
+                                 for u in s.texture.units]
     if mask & int(E.GL_MULTISAMPLE_BIT):
         saved["multisample"] = s.multisample
     ctx.attrib_stack.append(saved)
@@ -83,6 +86,8 @@ def pop_attrib(ctx) -> None:
     if "enables" in saved:
         for cap, value in saved["enables"].items():
             EN.CAPABILITIES[cap][1](s, value)
+        for u, (one_d, two_d, gen) in zip(s.texture.units, saved["unit_enables"]):
+            u.enabled_1d, u.enabled_2d, u.gen_enabled = one_d, two_d, gen
     if "multisample" in saved:
         s.multisample = saved["multisample"]
     s.lighting.serial = next_serial()
@@ -105,7 +110,8 @@ def push_client_attrib(ctx, mask: int) -> None:
             ctx.client = ClientArrays()
         ca = ctx.client
         saved["arrays"] = {n: copy.copy(getattr(ca, n))
-                           for n in ("vertex", "normal", "color", "texcoord", "edge")}
+                           for n in ("vertex", "normal", "color", "edge", "client_active")}
+        saved["arrays"]["texcoords"] = [copy.copy(p) for p in ca.texcoords]  # every set
         saved["bindings"] = (ca.array_buffer, ca.element_buffer)
     if mask & _CLIENT_PIXEL_STORE_BIT:
         saved["pixel_store"] = copy.copy(ctx.pixel_store)

@@ -23,10 +23,11 @@ def _segments(mode: int, count: int, edge_flags: np.ndarray | None, remap=None,
 
 
 def _current_or_nan(ctx):
+    """(normal, colour, set 0's and sets 1 .. 7's texture coordinates) for disabled arrays."""
     if ctx.compiling is not None:
-        return DL.NAN3, DL.NAN4, DL.NAN4
+        return DL.NAN3, DL.NAN4, DL.NAN4, [DL.NAN4] * 7
     c = ctx.state.current
-    return c.normal, c.color, c.texcoord
+    return c.normal, c.color, c.texcoord, c.multi_texcoords
 
 
 def _emit(ctx, vertices: np.ndarray, segments: list, now_segments: list | None = None) -> None:
@@ -37,7 +38,7 @@ def _emit(ctx, vertices: np.ndarray, segments: list, now_segments: list | None =
         if not ctx.compiling.executes:
             return
         c = ctx.state.current
-        vertices = DL.fill_rows(vertices, c.normal, c.color, c.texcoord)
+        vertices = DL.fill_rows(vertices, c.normal, c.color, c.texcoord, c.multi_texcoords)
     ctx.renderer.draw_dynamic(vertices, None, now_segments or segments)
 
 
@@ -51,16 +52,16 @@ def draw_arrays(ctx, mode: int, first: int, count: int) -> None:
     if not ca.vertex.enabled or count == 0:
         return
     ctx.close_list_chunk()
-    n, c, t = _current_or_nan(ctx)
+    n, c, t, mt = _current_or_nan(ctx)
     key = None
     if ctx.compiling is None and m != P.GL_QUADS:
         # The same arrays drawn again with the same bytes in them: the stream buffers still
         # hold this batch (data changed in place changes the key, so it is gathered again).
         # (Not GL_QUADS: their split depends on the transform, Renderer.mesa_quad_split.)
-        key = (m, ca.content_key(first, count, n, c, t))
+        key = (m, ca.content_key(first, count, n, c, t, mt))
         if ctx.renderer.redraw_stream(key):
             return
-    vertices = ca.gather(first, count, n, c, t)
+    vertices = ca.gather(first, count, n, c, t, mt)
     flags = ca.edge_flags(first, count)
     segments = _segments(m, count, flags)
     if key is not None:
@@ -106,8 +107,8 @@ def draw_elements(ctx, mode: int, count: int, gltype: int, indices) -> None:
         return
     ctx.close_list_chunk()
     lo, hi = int(idx.min()), int(idx.max())
-    n, c, t = _current_or_nan(ctx)
-    vertices = ca.gather(lo, hi - lo + 1, n, c, t)
+    n, c, t, mt = _current_or_nan(ctx)
+    vertices = ca.gather(lo, hi - lo + 1, n, c, t, mt)
     local = (idx - lo).astype(np.int32)
     flags = ca.edge_flags(lo, hi - lo + 1)
     edge_flags = flags[local] if flags is not None else None

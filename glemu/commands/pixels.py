@@ -266,13 +266,19 @@ def raster_pos(ctx, x, y, z, w) -> None:
         cur.raster_color = ctx.renderer.pixels.lit_color(obj, cur.normal, cur.color)
     else:
         cur.raster_color = tuple(float(c) for c in cur.color)
-    texcoord = cur.texcoord
-    unit = st.texture.units[0]
-    if any(unit.gen_enabled):  # generated as for a vertex (section 2.11.4)
-        from glemu.commands.texgen import generate
+    # Section 2.13: each texture coordinate set, generated as for a vertex (section 2.11.4)
+    # and transformed by its unit's texture matrix.
+    for i, unit in enumerate(st.texture.units):
+        texcoord = cur.texcoord_of(i)
+        if any(unit.gen_enabled):
+            from glemu.commands.texgen import generate
 
-        texcoord = generate(ctx, unit, obj, eye, cur.normal)
-    cur.raster_texcoord = tuple(float(c) for c in _transform(t.texture.top, texcoord))
+            texcoord = generate(ctx, unit, obj, eye, cur.normal, texcoord)
+        tc = tuple(float(c) for c in _transform(t.texture_stacks[i].top, texcoord))
+        if i == 0:
+            cur.raster_texcoord = tc
+        else:
+            cur.raster_multi_texcoords[i - 1] = tc
     cur.raster_valid = True
     if ctx.select_feedback.mode == FB.GL_SELECT:  # a raster position is a hit (section 5.2)
         ctx.select_feedback.hit(cur.raster_position[2], cur.raster_position[2])
@@ -290,6 +296,7 @@ def window_pos(ctx, x, y, z) -> None:
     cur.raster_distance = 0.0
     cur.raster_color = tuple(float(c) for c in cur.color)
     cur.raster_texcoord = tuple(float(c) for c in cur.texcoord)
+    cur.raster_multi_texcoords[:] = [tuple(float(c) for c in v) for v in cur.multi_texcoords]
     cur.raster_valid = True
     if ctx.select_feedback.mode == FB.GL_SELECT:  # a hit, as glRasterPos (Mesa)
         ctx.select_feedback.hit(cur.raster_position[2], cur.raster_position[2])

@@ -38,13 +38,15 @@ def _getters() -> dict[int, Callable]:
     add("GL_MATRIX_MODE", lambda c: (t(c).matrix_mode,))
     add("GL_MODELVIEW_MATRIX", lambda c: _m(t(c).modelview.top))
     add("GL_PROJECTION_MATRIX", lambda c: _m(t(c).projection.top))
-    add("GL_TEXTURE_MATRIX", lambda c: _m(t(c).texture.top))
+    # the GL_TEXTURE stack is the active texture unit's (section 2.11.2)
+    ts = lambda c: c.state.transform.texture_stacks[c.state.texture.active]  # noqa: E731
+    add("GL_TEXTURE_MATRIX", lambda c: _m(ts(c).top))
     add("GL_TRANSPOSE_MODELVIEW_MATRIX", lambda c: _mt(t(c).modelview.top))
     add("GL_TRANSPOSE_PROJECTION_MATRIX", lambda c: _mt(t(c).projection.top))
-    add("GL_TRANSPOSE_TEXTURE_MATRIX", lambda c: _mt(t(c).texture.top))
+    add("GL_TRANSPOSE_TEXTURE_MATRIX", lambda c: _mt(ts(c).top))
     add("GL_MODELVIEW_STACK_DEPTH", lambda c: (t(c).modelview.depth,))
     add("GL_PROJECTION_STACK_DEPTH", lambda c: (t(c).projection.depth,))
-    add("GL_TEXTURE_STACK_DEPTH", lambda c: (t(c).texture.depth,))
+    add("GL_TEXTURE_STACK_DEPTH", lambda c: (ts(c).depth,))
     add("GL_MAX_MODELVIEW_STACK_DEPTH", lambda c: (TS.MAX_MODELVIEW_STACK_DEPTH,))
     add("GL_MAX_PROJECTION_STACK_DEPTH", lambda c: (TS.MAX_PROJECTION_STACK_DEPTH,))
     add("GL_MAX_TEXTURE_STACK_DEPTH", lambda c: (TS.MAX_TEXTURE_STACK_DEPTH,))
@@ -63,7 +65,10 @@ def _getters() -> dict[int, Callable]:
     add("GL_MAX_ATTRIB_STACK_DEPTH", lambda c: (16,))
     add("GL_MAX_CLIENT_ATTRIB_STACK_DEPTH", lambda c: (16,))
     add("GL_MAX_TEXTURE_SIZE", lambda c: (16384,))
-    add("GL_MAX_TEXTURE_UNITS", lambda c: (1,))
+    from glemu.state.texture import MAX_TEXTURE_UNITS
+
+    for name in ("GL_MAX_TEXTURE_UNITS", "GL_MAX_TEXTURE_COORDS"):
+        add(name, lambda c: (MAX_TEXTURE_UNITS,))
     add("GL_MAX_ELEMENTS_VERTICES", lambda c: (2 ** 31 - 1,))
     add("GL_MAX_ELEMENTS_INDICES", lambda c: (2 ** 31 - 1,))
     add("GL_ATTRIB_STACK_DEPTH", lambda c: (len(c.attrib_stack),))
@@ -79,12 +84,14 @@ def _getters() -> dict[int, Callable]:
     cur = lambda c: c.state.current  # noqa: E731
     add("GL_CURRENT_COLOR", lambda c: cur(c).color)
     add("GL_CURRENT_NORMAL", lambda c: cur(c).normal)
-    add("GL_CURRENT_TEXTURE_COORDS", lambda c: cur(c).texcoord)
+    # the coordinate set of the active texture unit (section 6.1.2)
+    add("GL_CURRENT_TEXTURE_COORDS", lambda c: cur(c).texcoord_of(c.state.texture.active))
     add("GL_EDGE_FLAG", lambda c: (cur(c).edge_flag,))
     add("GL_CURRENT_RASTER_POSITION", lambda c: cur(c).raster_position)
     add("GL_CURRENT_RASTER_COLOR", lambda c: cur(c).raster_color)
     add("GL_CURRENT_RASTER_DISTANCE", lambda c: (cur(c).raster_distance,))
-    add("GL_CURRENT_RASTER_TEXTURE_COORDS", lambda c: cur(c).raster_texcoord)
+    add("GL_CURRENT_RASTER_TEXTURE_COORDS",
+        lambda c: cur(c).raster_texcoord_of(c.state.texture.active))
     add("GL_CURRENT_RASTER_POSITION_VALID", lambda c: (cur(c).raster_valid,))
     # lighting
     lt = lambda c: c.state.lighting  # noqa: E731
@@ -192,7 +199,8 @@ def _getters() -> dict[int, Callable]:
     add("GL_TEXTURE_BINDING_2D", lambda c: (tu(c).bound_2d,))
     add("GL_TEXTURE_BINDING_1D", lambda c: (tu(c).bound_1d,))
     add("GL_ACTIVE_TEXTURE", lambda c: (int(E.GL_TEXTURE0) + c.state.texture.active,))
-    add("GL_CLIENT_ACTIVE_TEXTURE", lambda c: (int(E.GL_TEXTURE0),))
+    add("GL_CLIENT_ACTIVE_TEXTURE",
+        lambda c: (int(E.GL_TEXTURE0) + (c.client.client_active if c.client else 0),))
     # pixel storage, zoom, texture environment
     from glemu.commands import pixels as PX
 
@@ -270,5 +278,6 @@ def get_string(ctx, name: int) -> bytes:
 
         return f"1.5 glemu {__version__}".encode()
     if n == int(E.GL_EXTENSIONS):
-        return b"GL_WIN_phong_shading GL_EXT_separate_specular_color GL_EXT_rescale_normal"
+        return (b"GL_WIN_phong_shading GL_EXT_separate_specular_color GL_EXT_rescale_normal"
+                b" GL_ARB_multitexture")
     raise invalid_enum(f"glGetString name 0x{n:X}")

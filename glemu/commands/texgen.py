@@ -71,12 +71,13 @@ def get_tex_gen(ctx, coord: int, pname: int) -> tuple:
     raise invalid_enum(f"glGetTexGen parameter 0x{p:X}")
 
 
-def generate(ctx, unit, obj, eye, normal) -> tuple[float, float, float, float]:
+def generate(ctx, unit, obj, eye, normal, current=None) -> tuple[float, float, float, float]:
     """The texture coordinates generated for one vertex (for glRasterPos, section 2.13), as
     shaders/ff.vert generates them: ``obj`` and ``eye`` 4-vectors, ``normal`` the object
-    normal (transformed by the normal matrix here, normalized under GL_NORMALIZE)."""
+    normal (transformed by the normal matrix here, normalized under GL_NORMALIZE);
+    ``current``: the unit's current coordinates (those of set 0 when None)."""
     st = ctx.state
-    tc = list(st.current.texcoord)
+    tc = list(st.current.texcoord if current is None else current)
     mv = st.transform.modelview.top
     n = glm.transpose(glm.inverse(glm.mat3(mv))) * glm.vec3(*normal)
     if st.transform.normalize:

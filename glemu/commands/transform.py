@@ -26,7 +26,7 @@ def matrix_mode(ctx, mode: int) -> None:
 
 
 def _stack(ctx):
-    return ctx.state.transform.current_stack()
+    return ctx.state.transform.current_stack(ctx.state.texture.active)
 
 
 def push_matrix(ctx) -> None:

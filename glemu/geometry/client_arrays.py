@@ -13,7 +13,8 @@ from typing import Any
 import numpy as np
 
 from glemu import _enums as E
-from glemu.geometry.vertices import COL, NRM, POS, STRIDE, TEX
+from glemu.geometry.vertices import COL, NRM, POS, STRIDE, TEX, WIDE_STRIDE, tex_columns
+from glemu.state.texture import MAX_TEXTURE_UNITS
 
 _DTYPES = {
     int(E.GL_BYTE): np.int8, int(E.GL_UNSIGNED_BYTE): np.uint8, int(E.GL_SHORT): np.int16,
@@ -73,7 +74,12 @@ class ClientArrays:
     vertex: ArrayPointer = field(default_factory=lambda: ArrayPointer(size=4))
     normal: ArrayPointer = field(default_factory=lambda: ArrayPointer(size=3))
     color: ArrayPointer = field(default_factory=lambda: ArrayPointer(size=4))
-    texcoord: ArrayPointer = field(default_factory=lambda: ArrayPointer(size=4))
+    #: the texture coordinate array of each coordinate set (section 2.8)
+    texcoords: list[ArrayPointer] = field(
+        default_factory=lambda: [ArrayPointer(size=4) for _ in range(MAX_TEXTURE_UNITS)])
+    #: GL_CLIENT_ACTIVE_TEXTURE - GL_TEXTURE0: the set glTexCoordPointer,
+    #: GL_TEXTURE_COORD_ARRAY and glInterleavedArrays address
+    client_active: int = 0
     edge: ArrayPointer = field(default_factory=lambda: ArrayPointer(size=1,
                                                                     type=int(E.GL_UNSIGNED_BYTE)))
     array_buffer: int = 0
@@ -82,6 +88,15 @@ class ClientArrays:
     buffers: dict[int, Any] = field(default_factory=dict)
     next_buffer: int = 1
 
+    @property
+    def texcoord(self) -> ArrayPointer:
+        """The client-active set's texture coordinate array."""
+        return self.texcoords[self.client_active]
+
+    def extra_units(self) -> bool:
+        """Whether a set other than 0 has its array enabled (the vertices are then wide)."""
+        return any(p.enabled for p in self.texcoords[1:])
+
     def by_cap(self, cap: int) -> ArrayPointer | None:
         return {
             int(E.GL_VERTEX_ARRAY): self.vertex, int(E.GL_NORMAL_ARRAY): self.normal,
@@ -89,10 +104,14 @@ class ClientArrays:
             int(E.GL_EDGE_FLAG_ARRAY): self.edge,
         }.get(int(cap))
 
-    def gather(self, first: int, count: int, normal, color, texcoord) -> np.ndarray:
+    def gather(self, first: int, count: int, normal, color, texcoord,
+               multi=None) -> np.ndarray:
         """Vertices first .. first+count-1 in glemu's layout; disabled arrays give the values
-        passed (the current ones, or NaN when compiling a display list)."""
-        v = np.empty((count, STRIDE), dtype=np.float32)
+        passed (the current ones, or NaN when compiling a display list).  With an array of
+        coordinate set 1 .. 7 enabled the layout is the wide one (vertices.WIDE_STRIDE), the
+        disabled sets' columns ``multi[i - 1]``."""
+        wide = self.extra_units()
+        v = np.empty((count, WIDE_STRIDE if wide else STRIDE), dtype=np.float32)
         vp = self.vertex.fetch(first, count, False)
         v[:, POS] = (0.0, 0.0, 0.0, 1.0)
         v[:, 0:vp.shape[1]] = vp
@@ -106,22 +125,29 @@ class ClientArrays:
             v[:, 7:7 + c.shape[1]] = c
         else:
             v[:, COL] = color
-        if self.texcoord.enabled:
-            t = self.texcoord.fetch(first, count, False)
-            v[:, TEX] = (0.0, 0.0, 0.0, 1.0)
-            v[:, 11:11 + t.shape[1]] = t
-        else:
-            v[:, TEX] = texcoord
+        for unit in range(MAX_TEXTURE_UNITS if wide else 1):
+            sl = TEX if unit == 0 else tex_columns(unit)
+            ptr = self.texcoords[unit]
+            if ptr.enabled:
+                t = ptr.fetch(first, count, False)
+                v[:, sl] = (0.0, 0.0, 0.0, 1.0)
+                v[:, sl.start:sl.start + t.shape[1]] = t
+            else:
+                v[:, sl] = texcoord if unit == 0 else multi[unit - 1]
         return v
 
-    def content_key(self, first: int, count: int, normal, color, texcoord) -> tuple:
+    def content_key(self, first: int, count: int, normal, color, texcoord,
+                    multi=None) -> tuple:
         """Everything :meth:`gather` and :meth:`edge_flags` of this range depend on: for each
         enabled array its layout and the bytes it reads, for each disabled one the value
         passed.  Equal keys mean equal vertices."""
         key: list = [first, count]
         for ptr, value in ((self.vertex, None), (self.normal, normal), (self.color, color),
-                           (self.texcoord, texcoord), (self.edge, None)):
+                           (self.texcoords[0], texcoord), (self.edge, None)):
             key.append(ptr.content(first, count) if ptr.enabled else value)
+        if self.extra_units():
+            key += [p.content(first, count) if p.enabled else tuple(m)
+                    for p, m in zip(self.texcoords[1:], multi)]
         return tuple(key)
 
     def edge_flags(self, first: int, count: int) -> np.ndarray | None:

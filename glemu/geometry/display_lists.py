@@ -16,7 +16,7 @@ from typing import Any, Callable
 
 import numpy as np
 
-from glemu.geometry.vertices import COL, MATERIAL_STRIDE, NRM, TEX
+from glemu.geometry.vertices import COL, MATERIAL_STRIDE, NRM, STRIDE, TEX, tex_columns
 
 NAN3 = (float("nan"),) * 3
 NAN4 = (float("nan"),) * 4
@@ -67,7 +67,10 @@ def joinable_geometry(item: GeometryItem) -> JoinableGeometry | None:
         return item.joinable or None
     j = None
     total = sum(count for _b, _f, count, _e in item.segments)
-    if item.material_template is None and 0 < total <= JOIN_MAX_VERTICES:
+    # (not geometry with coordinates of sets 1 .. 7 of its own: the recorder's vertices are
+    # narrow until a glMultiTexCoord event)
+    if item.material_template is None and 0 < total <= JOIN_MAX_VERTICES \
+            and item.template.shape[1] == STRIDE:
         idx = np.concatenate([item.source.indices[f:f + c] for _b, f, c, _e in item.segments])
         v = item.template[np.asarray(idx, dtype=np.int64)]
         rows = np.ascontiguousarray(v[:, :NRM.stop], dtype=np.float32)
@@ -132,9 +135,32 @@ def share_vertices(vertices: np.ndarray, materials: np.ndarray | None, indices: 
     return (vertices[keep], None if materials is None else materials[keep], new_indices, remap)
 
 
+def _columns(name: str) -> slice:
+    """The columns of an inherited attribute: "normal", "color", "texcoord" (set 0) or
+    "texcoordI" (set I of the wide layout)."""
+    fixed = {"normal": NRM, "color": COL, "texcoord": TEX}.get(name)
+    return fixed if fixed is not None else tex_columns(int(name[len("texcoord"):]))
+
+
+def _attributes(vertices: np.ndarray) -> list[str]:
+    names = ["normal", "color", "texcoord"]
+    if vertices.shape[1] > STRIDE:
+        names += [f"texcoord{u}" for u in range(1, 8)]
+    return names
+
+
+def current_values(cur) -> dict:
+    """What inherited rows take at execution: the state's current values (state.current)."""
+    d = {"normal": cur.normal, "color": cur.color, "texcoord": cur.texcoord}
+    for u, v in enumerate(cur.multi_texcoords, start=1):
+        d[f"texcoord{u}"] = v
+    return d
+
+
 def inherited_rows(vertices: np.ndarray) -> dict:
     out = {}
-    for name, sl in (("normal", NRM), ("color", COL), ("texcoord", TEX)):
+    for name in _attributes(vertices):
+        sl = _columns(name)
         mask = np.isnan(vertices[:, sl][:, 0])
         if mask.any():
             out[name] = mask
@@ -148,22 +174,22 @@ def fill_inherited(item: GeometryItem, current: dict[str, tuple]) -> np.ndarray 
         return None
     v = item.template.copy()
     for name, mask in item.inherit.items():
-        sl = {"normal": NRM, "color": COL, "texcoord": TEX}[name]
-        v[mask, sl] = current[name]
+        v[mask, _columns(name)] = current[name]
     item.filled_with = wanted
     return v
 
 
-def fill_rows(vertices: np.ndarray, normal, color, texcoord) -> np.ndarray:
+def fill_rows(vertices: np.ndarray, normal, color, texcoord, multi=()) -> np.ndarray:
     """``vertices`` with the NaN (inherited) normals, colours and texture coordinates
-    replaced by the values given."""
+    replaced by the values given (``multi``: those of sets 1 .. 7, for the wide layout)."""
     inherit = inherited_rows(vertices)
     if not inherit:
         return vertices
     v = vertices.copy()
     current = {"normal": normal, "color": color, "texcoord": texcoord}
+    current.update((f"texcoord{u}", m) for u, m in enumerate(multi, start=1))
     for name, mask in inherit.items():
-        v[mask, {"normal": NRM, "color": COL, "texcoord": TEX}[name]] = current[name]
+        v[mask, _columns(name)] = current[name]
     return v
 
 

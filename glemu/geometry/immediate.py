@@ -20,7 +20,16 @@ from typing import Sequence
 import numpy as np
 
 from glemu.geometry import primitives as P
-from glemu.geometry.vertices import COL, MATERIAL_STRIDE, NRM, POS, STRIDE, TEX
+from glemu.geometry.vertices import (
+    COL,
+    MATERIAL_STRIDE,
+    NRM,
+    POS,
+    STRIDE,
+    TEX,
+    WIDE_STRIDE,
+    tex_columns,
+)
 
 _MATERIAL_OFFSETS = {"ambient": 0, "diffuse": 4, "specular": 8, "emission": 12, "shininess": 16}
 
@@ -131,6 +140,12 @@ class ImmediateRecorder:
         # attribute events, flat: the float count of ``verts`` then the values, per event
         self.color_ev: list[float] = []
         self.tex_ev: list[float] = []
+        #: glMultiTexCoord of sets 1 .. 7 (section 2.7), flat: float count, set, s, t, r, q;
+        #: a batch with any is drawn in the wide vertex layout
+        self.mtex_ev: list[float] = []
+        #: the current coordinates of sets 1 .. 7 when the batch's first such event came
+        #: (NaN while compiling: inherited at execution); None before it
+        self.base_mtex: list | None = None
         self.edge_idx: list[int] = []
         self.edge_val: list[float] = []
         self.material_events: list[tuple[int, tuple[int, ...], str, tuple[float, ...]]] = []
@@ -144,7 +159,7 @@ class ImmediateRecorder:
         self.base_edge = True
         #: every list reset() empties (the same objects for the recorder's life: glemu.GL
         #: binds their methods once)
-        self._lists = (self.verts, self.color_ev, self.tex_ev, self.edge_idx,
+        self._lists = (self.verts, self.color_ev, self.tex_ev, self.mtex_ev, self.edge_idx,
                        self.edge_val, self.material_events, self.mv_events, self.runs)
 
     # -- block structure -------------------------------------------------------------------
@@ -247,6 +262,23 @@ class ImmediateRecorder:
     def last_tex(self):
         return tuple(self.tex_ev[-4:]) if self.tex_ev else self.base_tex
 
+    def multi_tex(self, unit: int, values, base) -> None:
+        """glMultiTexCoord of set ``unit`` (1 .. 7) while the batch is open; ``base``: the
+        current coordinates of sets 1 .. 7 (read only for the batch's first such call)."""
+        if self.base_mtex is None:
+            self.base_mtex = list(base)
+        self.mtex_ev.extend((len(self.verts), unit, *values))
+
+    def last_mtex(self) -> list | None:
+        """The coordinates of sets 1 .. 7 the batch's events leave current (None: none)."""
+        if self.base_mtex is None:
+            return None
+        out = list(self.base_mtex)
+        ev = self.mtex_ev
+        for k in range(0, len(ev), 6):
+            out[int(ev[k + 1]) - 1] = tuple(ev[k + 2:k + 6])
+        return out
+
     def last_edge(self) -> bool:
         return bool(self.edge_val[-1]) if self.edge_idx else self.base_edge
 
@@ -265,7 +297,7 @@ class ImmediateRecorder:
         each such part as a draw of its own), with that matrix.  ``fill_normal``: the value
         of normals recorded as NaN (inherited, while compiling a list) when it is executed."""
         n = len(self.verts) // REC_STRIDE
-        vertices = np.empty((n, STRIDE), dtype=np.float32)
+        vertices = np.empty((n, WIDE_STRIDE if self.mtex_ev else STRIDE), dtype=np.float32)
         if n:
             vertices[:, :REC_STRIDE] = _floats(self.verts).reshape(n, REC_STRIDE)
             if fill_normal is not None:
@@ -276,6 +308,8 @@ class ImmediateRecorder:
                 _expand_into(vertices[:, TEX], n, self.base_tex, self.tex_ev, 4)
             else:  # both constant: one broadcast (COL and TEX are adjacent)
                 vertices[:, COL.start:TEX.stop] = (*self.base_color, *self.base_tex)
+            if self.mtex_ev:
+                self._expand_multi(vertices, n)
         materials = None
         if self.material_events and n:
             materials = self._expand_materials(n, front_material, back_material)
@@ -301,6 +335,15 @@ class ImmediateRecorder:
         if reset:
             self.reset()
         return vertices, materials, segments, events, palette
+
+    def _expand_multi(self, vertices: np.ndarray, n: int) -> None:
+        """The columns of sets 1 .. 7 (wide layout) from their events."""
+        ev = np.array(self.mtex_ev, dtype=np.float64).reshape(-1, 6)
+        for unit in range(1, 8):
+            mine = ev[ev[:, 1] == unit]
+            base = self.base_mtex[unit - 1]
+            cols = vertices[:, tex_columns(unit)]
+            cols[:] = _expand(n, base, mine[:, 0], mine[:, 2:], 4) if len(mine) else base
 
     def _palette(self, n: int):
         """(per-vertex palette index (n,) float32, matrices) from the modelview events."""
@@ -332,7 +375,7 @@ class ImmediateRecorder:
         out[pos:] = cur
         return out
 
-    _LISTS = ("verts", "color_ev", "tex_ev", "edge_idx", "edge_val",
+    _LISTS = ("verts", "color_ev", "tex_ev", "mtex_ev", "edge_idx", "edge_val",
               "material_events", "mv_events")
 
     def snapshot(self) -> dict:
@@ -341,7 +384,7 @@ class ImmediateRecorder:
         snap = {name: list(getattr(self, name)) for name in self._LISTS}
         snap["runs"] = [list(r) for r in self.runs]
         snap["mv_events"] = [list(e) for e in self.mv_events]
-        for name in ("open", "base_color", "base_tex", "base_edge"):
+        for name in ("open", "base_color", "base_tex", "base_edge", "base_mtex"):
             snap[name] = getattr(self, name)
         snap["normal"] = self.normal[0]
         return snap
@@ -349,13 +392,14 @@ class ImmediateRecorder:
     def restore(self, snap: dict) -> None:
         for name in self._LISTS + ("runs",):
             getattr(self, name)[:] = snap[name]
-        for name in ("open", "base_color", "base_tex", "base_edge"):
+        for name in ("open", "base_color", "base_tex", "base_edge", "base_mtex"):
             setattr(self, name, snap[name])
         self.normal[0] = snap["normal"]
 
     def reset(self) -> None:
         self.open = False
         self.active = False
+        self.base_mtex = None
         for lst in self._lists:
             if lst:
                 lst.clear()

@@ -199,7 +199,7 @@ class Capture:
         r = self.renderer
         pv = materials is not None
         key, _tex = r.make_key(pv)
-        key = dataclasses.replace(key, shade=SMOOTH, texture=None, fog=0, alpha_func=0,
+        key = dataclasses.replace(key, shade=SMOOTH, texture=(), texgen=(), fog=0, alpha_func=0,
                                   clip_mask=0, poly_output=0, poly_faces=0)
         cache = r.pixels._tf_programs
         prog = cache.get(("feedback", key))
@@ -208,7 +208,8 @@ class Capture:
                 "ff.vert", key.defines(), varyings=("Varyings.front", "Varyings.back"))
         mgl = r.mgl
         n = len(vertices)
-        buffers = [mgl.buffer(np.ascontiguousarray(vertices, dtype=np.float32).tobytes())]
+        buffers = [mgl.buffer(np.ascontiguousarray(vertices[:, :V.STRIDE],
+                                                   dtype=np.float32).tobytes())]
         content = [(buffers[0], V.FORMAT, *V.ATTRIBUTES)]
         if pv:
             buffers.append(mgl.buffer(np.ascontiguousarray(materials, np.float32).tobytes()))
@@ -250,9 +251,10 @@ class Capture:
                 attrs[:, :4] = np.clip(vertices[:, V.COL], 0.0, 1.0)
                 attrs[:, 8:] = attrs[:, :4]
             attrs[:, 4:8] = vertices[:, V.TEX]
-            # As Mesa: the texture matrix applies where texturing is on (a complete texture
-            # on an enabled unit); else the coordinates are passed on as given.
-            if self.renderer._texture_key()[1] is not None:
+            # Unit 0's coordinates (section 5.3).  As Mesa: its texture matrix applies where
+            # it textures (a complete texture on an enabled unit); else they pass as given.
+            textures = self.renderer._texture_key()[1]
+            if textures and textures[0] is not None:
                 texm = np.array(t.texture.top.to_list(), dtype=np.float64)
                 attrs[:, 4:8] = attrs[:, 4:8] @ texm
         return clip, np.stack(dists, axis=1), attrs

@@ -6,7 +6,26 @@ from __future__ import annotations
 import moderngl
 import numpy as np
 
-from glemu.geometry.vertices import ATTRIBUTES, FORMAT, MATERIAL_ATTRIBUTES, MATERIAL_FORMAT
+from glemu.geometry.vertices import (
+    ATTRIBUTES,
+    FORMAT,
+    MATERIAL_ATTRIBUTES,
+    MATERIAL_FORMAT,
+    STRIDE,
+)
+
+
+def _layout(program: moderngl.Program, width: int) -> tuple:
+    """The vertex buffer's format and attributes: the narrow layout, or the wide one with
+    the coordinate sets the program reads (in_multi_texcoord, shaders/ff.vert) and the rest
+    skipped."""
+    if width == STRIDE:
+        return (FORMAT, *ATTRIBUTES)
+    n = program["in_multi_texcoord"].array_length if "in_multi_texcoord" in program else 0
+    rest = f" {16 * (7 - n)}x" if n < 7 else ""
+    if n == 0:
+        return (FORMAT + rest, *ATTRIBUTES)
+    return (f"{FORMAT} {4 * n}f{rest}", *ATTRIBUTES, "in_multi_texcoord")
 
 
 class _Buffers:
@@ -18,13 +37,15 @@ class _Buffers:
         self.ebo: moderngl.Buffer | None = None  # per-vertex edge flags (polygon mode pass)
         self.xbo: moderngl.Buffer | None = None  # per-vertex matrix palette index
         self._vaos: dict[tuple, moderngl.VertexArray] = {}
+        #: floats per vertex of ``vbo``: geometry.vertices.STRIDE or WIDE_STRIDE
+        self.width = STRIDE
 
     def vao(self, program: moderngl.Program, *, materials: bool, edges: bool = False,
             indexed: bool = True, palette: bool = False) -> moderngl.VertexArray:
-        key = (program.glo, materials, edges, indexed, palette)
+        key = (program.glo, materials, edges, indexed, palette, self.width)
         vao = self._vaos.get(key)
         if vao is None:
-            content = [(self.vbo, FORMAT, *ATTRIBUTES)]
+            content = [(self.vbo, *_layout(program, self.width))]
             if materials and self.mbo is not None:
                 content.append((self.mbo, MATERIAL_FORMAT, *MATERIAL_ATTRIBUTES))
             if edges and self.ebo is not None:
@@ -86,6 +107,7 @@ class StreamSource(_Buffers):
                matrix_index: np.ndarray | None = None) -> None:
         """``indices`` None: the batch is drawn unindexed, the index buffer is left as it is."""
         self._fit("vbo", vertices)
+        self.width = vertices.shape[1]
         if indices is not None or self.ibo is None:
             self._fit("ibo", indices if indices is not None else np.zeros(1, np.int32))
         self.has_materials = materials is not None
@@ -114,6 +136,7 @@ class StaticSource(_Buffers):
         self.indices = indices
         self.materials = materials
         self.vbo = mgl.buffer(vertices.tobytes())
+        self.width = vertices.shape[1]
         self.ibo = mgl.buffer(indices.astype(np.int32).tobytes() or b"\0\0\0\0")
         self.mbo = mgl.buffer(materials.tobytes()) if materials is not None else None
         self.has_materials = materials is not None

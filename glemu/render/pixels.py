@@ -23,11 +23,10 @@ import struct
 import moderngl
 import numpy as np
 
-from glemu.render.programs import ShaderCompileError, build_source
+from glemu.render.programs import BLOCKS, PIXELS_UNIT, ShaderCompileError, bind_samplers, build_source
 from glemu.render.shader_key import ALPHA_CODES, FOG_CODES, SMOOTH, ShaderKey
 
 BITMAP, DRAW_PIXELS = 1, 2
-_BLOCKS = ("Transform", "Lighting", "Fragment")
 
 
 class PixelRenderer:
@@ -54,12 +53,12 @@ class PixelRenderer:
                                     varyings=list(varyings))
         except Exception as exc:  # moderngl.Error
             raise ShaderCompileError(f"{exc}\n--- {vs_name}\n{vs}\n--- ff.frag\n{fs}") from exc
-        for binding, block in enumerate(_BLOCKS):
+        for binding, block in enumerate(BLOCKS):
             if block in prog:
                 prog[block].binding = binding
-        for name, unit in (("u_texture0", 0), ("u_pixels", 1)):
-            if name in prog:
-                prog[name].value = unit
+        bind_samplers(prog)
+        if "u_pixels" in prog:
+            prog["u_pixels"].value = PIXELS_UNIT
         return prog
 
     def _pixel_program(self, kind: int):
@@ -99,10 +98,9 @@ class PixelRenderer:
     def _draw(self, kind: int, x0: float, y0: float, w: int, h: int, zoom, image) -> None:
         r = self.renderer
         st = r.state
-        prog, tex = self._pixel_program(kind)
-        if tex is not None:
-            r.textures.sync(tex, 0)
-        image.use(1)
+        prog, textures = self._pixel_program(kind)
+        r.bind_textures(textures)
+        image.use(PIXELS_UNIT)
         r._upload_blocks()
         cur = st.current
         fw, fh = self.framebuffer.size
@@ -111,10 +109,14 @@ class PixelRenderer:
                 ("u_rect", (float(x0), float(y0), float(x1), float(y1))),
                 ("u_window", (float(fw), float(fh))),
                 ("u_raster_color", tuple(cur.raster_color)),
-                ("u_raster_texcoord", tuple(cur.raster_texcoord)),
+                ("u_raster_texcoord", tuple(cur.raster_texcoord) if not textures else
+                 [tuple(cur.raster_texcoord_of(u)) for u in range(len(textures))]),
                 ("u_pixel_depth", (float(cur.raster_position[2]), float(w), float(h), 0.0))):
             if name in prog:  # the compiler drops what a variant does not use
-                prog[name].value = value
+                if isinstance(value, list):  # one per texture unit
+                    prog[name].write(np.array(value, np.float32).tobytes())
+                else:
+                    prog[name].value = value
         r.pipeline.apply(st, cull=None, clip_mask=0, base_mode=4)
         r.pipeline.set_viewport((0, 0, fw, fh))
         vao = self._vaos.get(prog.glo)
@@ -148,7 +150,8 @@ class PixelRenderer:
         lighting state (section 2.14), read back through transform feedback."""
         r = self.renderer
         key, _tex = r.make_key(False)
-        key = dataclasses.replace(key, shade=SMOOTH, per_vertex_material=False, texture=None,
+        key = dataclasses.replace(key, shade=SMOOTH, per_vertex_material=False, texture=(),
+                                  texgen=(),
                                   fog=0, alpha_func=0, clip_mask=0, poly_output=0,
                                   poly_faces=0)
         prog = self._tf_programs.get(key)

@@ -7,12 +7,14 @@ file.  On a compile error the numbered source is included in the exception.
 from __future__ import annotations
 
 import re
+import struct
 from functools import lru_cache
 from pathlib import Path
 
 import moderngl
 
 from glemu.render.shader_key import ShaderKey
+from glemu.state.texture import MAX_TEXTURE_UNITS
 
 _INCLUDE = re.compile(r'^\s*#include\s+"([^"]+)"\s*$')
 
@@ -60,9 +62,24 @@ def build_source(name: str, defines: dict[str, str]) -> tuple[str, list[str]]:
     return "\n".join(pre) + "\n" + body + "\n", src.files
 
 
+#: The GL texture unit glBitmap's and glDrawPixels' image is read from: past the emulated texture
+#: units (0 .. MAX_TEXTURE_UNITS - 1 sample the units' textures).
+PIXELS_UNIT = MAX_TEXTURE_UNITS
+
+
+def bind_samplers(prog: moderngl.Program) -> None:
+    """Texture unit i's sampler (u_texture[i], shaders/ff.frag) reads GL texture unit i."""
+    if "u_texture" in prog:
+        n = prog["u_texture"].array_length
+        prog["u_texture"].write(struct.pack(f"{n}i", *range(n)))
+
+
 class ShaderCompileError(RuntimeError):
     pass
 
+
+#: The uniform blocks of shaders/blocks.glsl, in the order of their binding points.
+BLOCKS = ("Transform", "Lighting", "Fragment", "Palette", "Units")
 
 _caches: dict[int, "ProgramCache"] = {}
 
@@ -112,11 +129,10 @@ class ProgramCache:
                 numbered += [f"{i + 1:4d}: {line}" for i, line in enumerate(text.splitlines())]
             raise ShaderCompileError(f"{exc}\n" + "\n".join(numbered)) from exc
         self.compilations += 1
-        for binding, block in enumerate(("Transform", "Lighting", "Fragment", "Palette")):
+        for binding, block in enumerate(BLOCKS):
             if block in prog:
                 prog[block].binding = binding
-        if "u_texture0" in prog:
-            prog["u_texture0"].value = 0
+        bind_samplers(prog)
         return prog
 
     def release(self) -> None:

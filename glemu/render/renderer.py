@@ -14,6 +14,7 @@ import numpy as np
 
 from glemu.error import NotEmulatedError
 from glemu.geometry import primitives as P
+from glemu.geometry.vertices import STRIDE
 from glemu.render import uniforms
 from glemu.render.geometry_source import StaticSource, StreamSource, _Buffers
 from glemu.render.pipeline_state import PipelineState
@@ -58,11 +59,12 @@ class Renderer:
         self.poly_stream = StreamSource(mgl)
         self._ubo = [mgl.buffer(reserve=size, dynamic=True) for size in
                      (uniforms.TRANSFORM_SIZE, uniforms.LIGHTING_SIZE, uniforms.FRAGMENT_SIZE,
-                      uniforms.PALETTE_SIZE * uniforms.PALETTE_ENTRY_SIZE)]
+                      uniforms.PALETTE_SIZE * uniforms.PALETTE_ENTRY_SIZE,
+                      uniforms.UNITS_SIZE)]
         #: modelview matrices one batch can carry (glemu.context.Context.matrix_joins_batch)
         self.palette_size = uniforms.PALETTE_SIZE
         self.activate()
-        self._uploaded: list = [None, None, None]
+        self._uploaded: list = [None, None, None, None]
         self.uniform_uploads = 0
         self.draw_calls = 0
         self.texture_lookup = None  # set by the context: name -> TextureObject
@@ -83,12 +85,10 @@ class Renderer:
         self.pipeline.invalidate()
 
     # -- keys ----------------------------------------------------------------------------------
-    def _texture_key(self):
-        st = self.state
-        unit = st.texture.units[0]
-        if self.texture_lookup is None:
-            return None, None
-        # Section 3.8.16: GL_TEXTURE_2D takes precedence over GL_TEXTURE_1D.
+    def _unit_key(self, unit):
+        """(TEX_ENV, TEX_FORMAT, TEX_CLAMP, 1D) codes and the texture of one texture unit, or
+        (None, None) when it does not texture (section 3.8.16: GL_TEXTURE_2D takes precedence
+        over GL_TEXTURE_1D; an incomplete texture disables the unit)."""
         if unit.enabled_2d:
             tex, one_d = self.texture_lookup(unit.bound_2d, GL_TEXTURE_2D), False
         elif unit.enabled_1d:
@@ -99,6 +99,25 @@ class Renderer:
             return None, None
         return (TEX_ENV_CODES[unit.env_mode], tex.levels[tex.base_level].base,
                 clamp_code(tex), one_d), tex
+
+    def _texture_key(self):
+        """Per texture unit up to the last that textures: its key entry (or None) and its
+        texture (or None); ((), ()) when no unit textures.  Only unit 0 is looked at while
+        the other units are all disabled (the single-texture path)."""
+        units = self.state.texture.units
+        if self.texture_lookup is None:
+            return (), ()
+        entries, textures = [], []
+        for i, unit in enumerate(units):
+            if i and not (unit.enabled_2d or unit.enabled_1d):
+                continue
+            entry, tex = self._unit_key(unit)
+            if entry is not None:
+                entries += [None] * (i - len(entries))
+                textures += [None] * (i - len(textures))
+                entries.append(entry)
+                textures.append(tex)
+        return tuple(entries), tuple(textures)
 
     def _light_facts(self, lt) -> tuple:
         """The light and light-model facts of the key; cached while ``lt.serial`` (bumped by
@@ -124,7 +143,12 @@ class Renderer:
         st = self.state
         lt = st.lighting
         tex_key, tex = self._texture_key()
-        texgen = texgen_codes(st.texture.units[0]) if tex_key is not None else (0, 0, 0, 0)
+        texgen = ()
+        if tex_key:
+            texgen = tuple(texgen_codes(u) if e is not None else (0, 0, 0, 0)
+                           for u, e in zip(st.texture.units, tex_key))
+            if not any(any(c) for c in texgen):
+                texgen = ()
         t, fog, color = st.transform, st.fog, st.color
         raw = (lt.enabled and self._light_facts(lt), lt.shade_model, per_vertex_material,
                tex_key, fog.enabled and fog.mode, color.alpha_test and color.alpha_func,
@@ -146,7 +170,7 @@ class Renderer:
         st = self.state
         lt = st.lighting
         # Sphere, reflection and normal maps use the eye normal, as lighting does.
-        gen_normal = any(c >= 3 for c in texgen)
+        gen_normal = any(c >= 3 for codes in texgen for c in codes)
         clip_mask = 0
         for i, on in enumerate(st.transform.clip_enabled):
             if on:
@@ -206,7 +230,9 @@ class Renderer:
         return key
 
     # -- uniforms ------------------------------------------------------------------------------
-    def _upload_blocks(self) -> None:
+    def _upload_blocks(self, units: int = 1) -> None:
+        """Upload the blocks whose state changed; ``units``: the texture units the program
+        reads (the Units block holds units 1 .. units - 1)."""
         st = self.state
         t = st.transform
         tkey = (t.modelview.serial, t.projection.serial, t.texture.serial, t.clip_serial,
@@ -231,6 +257,12 @@ class Renderer:
             self._ubo[2].write(uniforms.fragment_block(st))
             self._uploaded[2] = fkey
             self.uniform_uploads += 1
+        if units > 1:
+            ukey = uniforms.units_key(st, units)
+            if self._uploaded[3] != ukey:
+                self._ubo[4].write(uniforms.units_block(st, units))
+                self._uploaded[3] = ukey
+                self.uniform_uploads += 1
 
     # -- Mesa's quad split ----------------------------------------------------------------------
     def mesa_quad_split(self, positions: np.ndarray, modelview=None) -> np.ndarray | None:
@@ -273,13 +305,29 @@ class Renderer:
     def _program(self, per_vertex_material: bool, poly_output: int = 0, poly_faces: int = 0,
                  points: bool = False, filled: bool = False, stippled_lines: bool = False,
                  palette: bool = False):
-        key, tex = self.make_key(per_vertex_material, poly_output, poly_faces, points, filled,
-                                 stippled_lines, palette)
+        key, textures = self.make_key(per_vertex_material, poly_output, poly_faces, points,
+                                      filled, stippled_lines, palette)
         prog = self.programs.get(key)
-        if tex is not None:
-            self.textures.sync(tex).use(0)
-        self._upload_blocks()
+        self.bind_textures(textures)
+        self._upload_blocks(len(key.texture))
         return key, prog
+
+    def bind_textures(self, textures) -> None:
+        """Each texturing unit's texture on the GL texture unit of its number (one object may
+        be bound to several units: they share its GPU copy)."""
+        for unit, tex in enumerate(textures):
+            if tex is not None:
+                self.textures.sync(tex, unit)
+
+    def _constant_texcoords(self, key: ShaderKey, prog, source) -> None:
+        """Coordinate sets 1 .. n the vertices do not carry (the narrow layout,
+        geometry.vertices) are constant attributes: their current values (section 2.7)."""
+        if len(key.texture) < 2 or source.width != STRIDE or "in_multi_texcoord" not in prog:
+            return
+        location = prog["in_multi_texcoord"].location
+        cur = self.state.current.multi_texcoords
+        for unit in range(1, len(key.texture)):
+            self.raw.glVertexAttrib4f(location + unit - 1, *cur[unit - 1])
 
     def draw_dynamic(self, vertices: np.ndarray, materials: np.ndarray | None,
                      segments: list, content_key=None, palette=None) -> None:
@@ -382,6 +430,7 @@ class Renderer:
         cull = _CULL_FOR_KEEP[3 & ~user_cull] if base == P.GL_TRIANGLES and user_cull else None
         _key, prog = self._program(pv_mat, points=base == P.GL_POINTS,
                                    filled=base == P.GL_TRIANGLES, palette=palette)
+        self._constant_texcoords(_key, prog, source)
         self.pipeline.apply(st, cull=cull, clip_mask=_key.clip_mask, base_mode=base,
                             point_size=self._point_size(_key) if base == P.GL_POINTS else None)
         if vertex_first is None:
@@ -442,6 +491,7 @@ class Renderer:
         self.poly_stream.upload(vertices[corner], np.arange(len(corner), dtype=np.int32), ex_m,
                                 np.repeat(counters, 2))
         key, prog = self._program(pv_mat, stippled_lines=True)
+        self._constant_texcoords(key, prog, self.poly_stream)
         self.pipeline.apply(st, cull=None, clip_mask=key.clip_mask, base_mode=P.GL_LINES)
         self.poly_stream.vao(prog, materials=pv_mat, edges=True, indexed=False).render(
             P.GL_LINES, vertices=len(corner))
@@ -456,6 +506,7 @@ class Renderer:
         faces[p.mode_back] |= 2 & keep
         if faces[GL_FILL]:
             key, prog = self._program(pv_mat, filled=True)
+            self._constant_texcoords(key, prog, source)
             self.pipeline.apply(st, cull=_CULL_FOR_KEEP[faces[GL_FILL]],
                                 clip_mask=key.clip_mask, base_mode=P.GL_TRIANGLES)
             source.vao(prog, materials=pv_mat).render(P.GL_TRIANGLES, vertices=count, first=first)
@@ -477,6 +528,7 @@ class Renderer:
                 self.poly_stream.upload(ex_v, np.arange(len(corner), dtype=np.int32), ex_m,
                                         edges.reshape(-1).astype(np.float32))
             key, prog = self._program(pv_mat, output, faces[mode], points=output == 2)
+            self._constant_texcoords(key, prog, self.poly_stream)
             prog["u_poly_state"].value = (1.0 if p.front_face == GL_CCW else 0.0, 0.0, 0.0, 0.0)
             on = p.offset_line if mode == GL_LINE else p.offset_point
             # units times the resolvable difference of a 24-bit depth buffer (times 2, as

@@ -47,11 +47,13 @@ class ShaderKey:
     #: the material is uniform (no GL_COLOR_MATERIAL, no per-vertex material): lighting reads
     #: the precomputed material x light products (shaders/lighting.glsl, LIGHT_PRODUCTS).
     light_products: bool = False
-    #: (TEX_ENV code, TEX_FORMAT code, TEX_CLAMP code, 1D) when texturing is on, else None;
+    #: per texture unit up to the last one texturing (section 3.8.16), (TEX_ENV code,
+    #: TEX_FORMAT code, TEX_CLAMP code, 1D) or None for a unit that is not; () when none is.
     #: 1D: the texture is GL_TEXTURE_1D's (a one-row texture sampled at t = 0.5).
-    texture: tuple[int, int, int, bool] | None = None
-    #: TEXGEN_S..Q codes (glemu.commands.texgen.MODE_CODES, 0: off) while texturing.
-    texgen: tuple[int, int, int, int] = (0, 0, 0, 0)
+    texture: tuple = ()
+    #: per unit of ``texture``, its TEXGEN_S..Q codes (glemu.commands.texgen.MODE_CODES, 0:
+    #: off); () when no unit generates coordinates.
+    texgen: tuple = ()
     fog: int = 0
     alpha_func: int = 0
     clip_mask: int = 0
@@ -101,10 +103,11 @@ class ShaderKey:
             d["NORMALIZE"] = "1"
         if self.rescale_normal:
             d["RESCALE_NORMAL"] = "1"
-        if any(self.texgen):
+        if self.texgen:
             d["TEXGEN"] = "1"
-            for c, code in zip("STRQ", self.texgen):
-                d[f"TEXGEN_{c}"] = str(code)
+            d["TEXGEN_MODES"] = ", ".join(str(c) for codes in self.texgen for c in codes)
+            if any(c >= 3 for codes in self.texgen for c in codes):
+                d["TEXGEN_NORMAL"] = "1"
         d["LIGHT_COUNT"] = str(len(self.lights) if self.lighting else 0)
         if self.shade == FLAT:
             d["FLAT"] = "1"
@@ -113,13 +116,16 @@ class ShaderKey:
             d["SHADE"] = "smooth"
         if self.shade == PHONG:
             d["PHONG"] = "1"
-        if self.texture is not None:
-            d["TEXTURE_2D"] = "1"
-            d["TEX_ENV"] = str(self.texture[0])
-            d["TEX_FORMAT"] = str(self.texture[1])
-            d["TEX_CLAMP"] = str(self.texture[2])
-            if self.texture[3]:
-                d["TEX_1D"] = "1"
+        if self.texture:
+            units = [u or (0, 0, 0, False) for u in self.texture]
+            d["TEXTURE"] = "1"
+            d["TEX_UNITS"] = str(len(units))
+            d["TEX_ENVS"] = ", ".join(str(u[0]) for u in units)
+            d["TEX_FORMATS"] = ", ".join(str(u[1]) for u in units)
+            d["TEX_CLAMPS"] = ", ".join(str(u[2]) for u in units)
+            d["TEX_1DS"] = ", ".join("1" if u[3] else "0" for u in units)
+            if any(u[2] & 4 for u in units):
+                d["TEX_LOD"] = "1"
         d["FOG_MODE"] = str(self.fog)
         d["ALPHA_FUNC"] = str(self.alpha_func)
         d["CLIP_PLANE_MASK"] = str(self.clip_mask)

@@ -22,6 +22,9 @@ _MATERIAL = struct.Struct("20f")
 TRANSFORM_SIZE = 4 * 64 + 8 * 16 + 2 * 16 + 8 * 16 + 2 * 16
 LIGHTING_SIZE = 16 + 8 * 112 + 2 * 80 + 16 * 48 + 2 * 16
 FRAGMENT_SIZE = 5 * 16 + 8 * 16 + 16
+#: The Units block: texture units 1 .. 7, 208 bytes each (shaders/blocks.glsl TextureUnit).
+UNIT_SIZE = 64 + 8 * 16 + 16
+UNITS_SIZE = 7 * UNIT_SIZE
 _STIPPLE = struct.Struct("32I")
 #: Where ``u_material[2]`` starts in the Lighting block (after the model ambient and 8 lights),
 #: so that a material change can be written alone.
@@ -205,3 +208,27 @@ def fragment_block(state: GLState, poly_front: int = 0, poly_back: int = 0) -> b
         _F4.pack(float(state.line.stipple_pattern), float(state.line.stipple_factor),
                  1.0 if aliased_line_width(state.line.width) > 1.0 else 0.0, 0.0),
     ))
+
+
+def units_key(state: GLState, units: int) -> tuple:
+    """What the Units block of texture units 1 .. units - 1 is made of: their texture matrix
+    stacks' and texgen planes' serials, and the fragment serial (glTexEnv's colour bumps it)."""
+    stacks = state.transform.texture_stacks
+    tu = state.texture.units
+    return (units, state.fragment_serial,
+            tuple(stacks[i].serial for i in range(1, units)),
+            tuple(tu[i].gen_serial for i in range(1, units)),
+            tuple(id(stacks[i]) for i in range(1, units)))
+
+
+def units_block(state: GLState, units: int) -> bytes:
+    """The Units block (shaders/blocks.glsl): per texture unit 1 .. units - 1 its texture
+    matrix, texgen object and eye planes (section 2.11.4) and environment colour (3.8.13)."""
+    stacks = state.transform.texture_stacks
+    parts = []
+    for i in range(1, units):
+        u = state.texture.units[i]
+        parts.append(stacks[i].top.to_bytes())
+        parts += [_F4.pack(*p) for p in (*u.object_planes, *u.eye_planes)]
+        parts.append(_F4.pack(*u.env_color))
+    return b"".join(parts)

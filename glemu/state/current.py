@@ -1,7 +1,7 @@
 """The current vertex attributes and raster position (GL 2.1 specification, sections 2.7, 2.13)."""
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 Vec4 = tuple[float, float, float, float]
 
@@ -14,10 +14,22 @@ class CurrentState:
     secondary_color: Vec4 = (0.0, 0.0, 0.0, 1.0)
     normal: tuple[float, float, float] = (0.0, 0.0, 1.0)
     texcoord: Vec4 = (0.0, 0.0, 0.0, 1.0)
+    #: the current texture coordinates of sets 1 .. 7 (glMultiTexCoord, section 2.7); set 0's
+    #: is ``texcoord``
+    multi_texcoords: list = field(default_factory=lambda: [(0.0, 0.0, 0.0, 1.0)] * 7)
     edge_flag: bool = True
     index: float = 1.0  # the colour index: kept, no effect in RGBA mode (section 2.7)
     raster_position: Vec4 = (0.0, 0.0, 0.0, 1.0)  # window coordinates
     raster_distance: float = 0.0
     raster_color: Vec4 = (1.0, 1.0, 1.0, 1.0)
     raster_texcoord: Vec4 = (0.0, 0.0, 0.0, 1.0)
+    #: the raster position's texture coordinates of sets 1 .. 7 (section 2.13)
+    raster_multi_texcoords: list = field(default_factory=lambda: [(0.0, 0.0, 0.0, 1.0)] * 7)
     raster_valid: bool = True
+
+    def texcoord_of(self, unit: int) -> Vec4:
+        """The current texture coordinates of set ``unit``."""
+        return self.texcoord if unit == 0 else self.multi_texcoords[unit - 1]
+
+    def raster_texcoord_of(self, unit: int) -> Vec4:
+        return self.raster_texcoord if unit == 0 else self.raster_multi_texcoords[unit - 1]

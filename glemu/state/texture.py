@@ -10,6 +10,10 @@ GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT, GL_MODULATE = 0x2702, 0x2601, 0x
 GL_LUMINANCE = 0x1909
 GL_EYE_LINEAR = 0x2400
 GL_TEXTURE_1D = 0x0DE0
+#: Texture units (GL_MAX_TEXTURE_UNITS) and coordinate sets (GL_MAX_TEXTURE_COORDS), as Mesa's
+#: compatibility profile has them (both 8).  glemu emulates no shaders, so its
+#: GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS is this number too.
+MAX_TEXTURE_UNITS = 8
 #: Where a context's texture objects keep object 0 of GL_TEXTURE_1D (that of GL_TEXTURE_2D is at
 #: name 0): each target has its own default object (section 3.8.12).
 DEFAULT_1D_KEY = -1
@@ -103,12 +107,15 @@ class TextureUnit:
 
 @dataclass
 class TextureState:
-    """GL_TEXTURE_BIT, for the texture units glemu emulates.
+    """GL_TEXTURE_BIT: every texture unit's state (Tables 6.19 - 6.22) and the active unit.
 
     ``saved_params``: only on a copy pushed by glPushAttrib - the parameters of the objects
     that were bound (section 6.1.14 lists them under GL_TEXTURE_BIT), restored by glPopAttrib.
     """
 
-    units: list[TextureUnit] = field(default_factory=lambda: [TextureUnit()])
+    units: list[TextureUnit] = field(
+        default_factory=lambda: [TextureUnit() for _ in range(MAX_TEXTURE_UNITS)])
+    #: GL_ACTIVE_TEXTURE - GL_TEXTURE0 (section 3.8.16): the unit glTexEnv, glTexGen,
+    #: glBindTexture, the texture enables and the GL_TEXTURE matrix stack address.
     active: int = 0
     saved_params: dict[int, dict[str, Any]] | None = None

@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 from glemu._glm import glm
 
 from glemu.state.serial import next_serial
+from glemu.state.texture import MAX_TEXTURE_UNITS
 
 # Mesa's stack depths (src/mesa/main/config.h); the GL minimums are 32 / 2 / 2.
 MAX_MODELVIEW_STACK_DEPTH = 32
@@ -89,7 +90,10 @@ class TransformState:
     modelview: MatrixStack = field(default_factory=lambda: MatrixStack(MAX_MODELVIEW_STACK_DEPTH))
     projection: MatrixStack = field(
         default_factory=lambda: MatrixStack(MAX_PROJECTION_STACK_DEPTH))
-    texture: MatrixStack = field(default_factory=lambda: MatrixStack(MAX_TEXTURE_STACK_DEPTH))
+    #: one texture matrix stack per texture unit (section 2.11.2), each GL_MAX_TEXTURE_STACK_DEPTH
+    #: deep
+    texture_stacks: list[MatrixStack] = field(default_factory=lambda: [
+        MatrixStack(MAX_TEXTURE_STACK_DEPTH) for _ in range(MAX_TEXTURE_UNITS)])
     matrix_mode: int = 0x1700  # GL_MODELVIEW
     viewport: tuple[int, int, int, int] = (0, 0, 0, 0)
     depth_range: tuple[float, float] = (0.0, 1.0)
@@ -102,10 +106,16 @@ class TransformState:
     #: Bumped when a clip plane changes.
     clip_serial: int = 0
 
-    def current_stack(self) -> MatrixStack:
+    @property
+    def texture(self) -> MatrixStack:
+        """Texture unit 0's stack."""
+        return self.texture_stacks[0]
+
+    def current_stack(self, active_unit: int = 0) -> MatrixStack:
+        """The stack glMatrixMode selects; GL_TEXTURE: the active texture unit's."""
         mode = self.matrix_mode
         if mode == 0x1700:
             return self.modelview
         if mode == 0x1701:
             return self.projection
-        return self.texture
+        return self.texture_stacks[active_unit]
