@@ -88,6 +88,7 @@ def pop_attrib(ctx) -> None:
             EN.CAPABILITIES[cap][1](s, value)
         for u, (one_d, two_d, gen) in zip(s.texture.units, saved["unit_enables"]):
             u.enabled_1d, u.enabled_2d, u.gen_enabled = one_d, two_d, gen
+        s.texture.update_multi()
     if "multisample" in saved:
         s.multisample = saved["multisample"]
     s.lighting.serial = next_serial()

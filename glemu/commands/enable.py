@@ -54,6 +54,7 @@ def _unit(name: str):
 
     def set_(s: GLState, v: bool) -> None:
         setattr(s.texture.units[s.texture.active], name, v)
+        s.texture.update_multi()
 
     return get, set_
 

@@ -14,6 +14,7 @@ import math
 
 import numpy as np
 
+from glemu._glm import glm
 from glemu import _enums as E
 from glemu.commands.errors import GL_OUT_OF_MEMORY, invalid_enum, invalid_operation, invalid_value
 from glemu.context import GLErrorCode
@@ -225,6 +226,9 @@ def to_rgba(img: np.ndarray, fmt: int) -> np.ndarray:
 
 
 # -- the raster position (section 2.13) -------------------------------------------------------
+_IDENTITY = glm.mat4(1.0)
+
+
 def _transform(m, v) -> tuple:
     """Q = M P in single precision, summed in Mesa's TRANSFORM_POINT order."""
     c = [[F32(x) for x in col] for col in m.to_tuple()]  # columns
@@ -270,11 +274,15 @@ def raster_pos(ctx, x, y, z, w) -> None:
     # and transformed by its unit's texture matrix.
     for i, unit in enumerate(st.texture.units):
         texcoord = cur.texcoord_of(i)
+        top = t.texture_stacks[i].top
+        if i and top == _IDENTITY and not any(unit.gen_enabled):  # (the usual idle unit)
+            cur.raster_multi_texcoords[i - 1] = tuple(float(F32(c)) for c in texcoord)
+            continue
         if any(unit.gen_enabled):
             from glemu.commands.texgen import generate
 
             texcoord = generate(ctx, unit, obj, eye, cur.normal, texcoord)
-        tc = tuple(float(c) for c in _transform(t.texture_stacks[i].top, texcoord))
+        tc = tuple(float(c) for c in _transform(top, texcoord))
         if i == 0:
             cur.raster_texcoord = tc
         else:

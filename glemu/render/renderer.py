@@ -45,6 +45,19 @@ _FACE_BITS = {GL_FRONT: 1, GL_BACK: 2, GL_FRONT_AND_BACK: 3}
 #: left to share a scene: a flush costs the driver a scene of its own.
 FLUSH_MIN_VERTICES = 4096
 _CULL_FOR_KEEP = {3: None, 1: GL_BACK, 2: GL_FRONT}
+MAX_VERTEX_ATTRIBUTES = 16
+
+
+def _check_attributes(key: ShaderKey) -> None:
+    """The program's vertex attributes must fit the 16 GL 3.3 guarantees: position, normal,
+    colour, texture coordinate set 0, the other sets, per-vertex materials (10), an edge flag
+    (polygon modes) and a palette index."""
+    n = 4 + max(len(key.texture) - 1, 0) + (10 if key.per_vertex_material else 0) + (
+        1 if key.poly_output else 0) + (1 if key.matrix_palette else 0)
+    if n > MAX_VERTEX_ATTRIBUTES:
+        raise NotEmulatedError(
+            f"glMaterial between glBegin and glEnd with {len(key.texture)} texture units",
+            f"more than the {MAX_VERTEX_ATTRIBUTES} vertex attributes GL 3.3 guarantees")
 
 
 class Renderer:
@@ -104,9 +117,13 @@ class Renderer:
         """Per texture unit up to the last that textures: its key entry (or None) and its
         texture (or None); ((), ()) when no unit textures.  Only unit 0 is looked at while
         the other units are all disabled (the single-texture path)."""
-        units = self.state.texture.units
+        ts = self.state.texture
+        units = ts.units
         if self.texture_lookup is None:
             return (), ()
+        if not ts.multi:
+            entry, tex = self._unit_key(units[0])
+            return ((entry,), (tex,)) if entry is not None else ((), ())
         entries, textures = [], []
         for i, unit in enumerate(units):
             if i and not (unit.enabled_2d or unit.enabled_1d):
@@ -145,10 +162,15 @@ class Renderer:
         tex_key, tex = self._texture_key()
         texgen = ()
         if tex_key:
-            texgen = tuple(texgen_codes(u) if e is not None else (0, 0, 0, 0)
-                           for u, e in zip(st.texture.units, tex_key))
-            if not any(any(c) for c in texgen):
-                texgen = ()
+            units = st.texture.units
+            if len(tex_key) == 1:
+                if any(units[0].gen_enabled):
+                    texgen = (texgen_codes(units[0]),)
+            else:
+                texgen = tuple(texgen_codes(u) if e is not None else (0, 0, 0, 0)
+                               for u, e in zip(units, tex_key))
+                if not any(any(c) for c in texgen):
+                    texgen = ()
         t, fog, color = st.transform, st.fog, st.color
         raw = (lt.enabled and self._light_facts(lt), lt.shade_model, per_vertex_material,
                tex_key, fog.enabled and fog.mode, color.alpha_test and color.alpha_func,
@@ -161,6 +183,7 @@ class Renderer:
                                   filled, stippled_lines, texgen)
             if palette:
                 key = replace(key, matrix_palette=True)
+            _check_attributes(key)
             self._keys[raw] = key
         return key, tex
 

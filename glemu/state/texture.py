@@ -118,4 +118,10 @@ class TextureState:
     #: GL_ACTIVE_TEXTURE - GL_TEXTURE0 (section 3.8.16): the unit glTexEnv, glTexGen,
     #: glBindTexture, the texture enables and the GL_TEXTURE matrix stack address.
     active: int = 0
+    #: derived: a unit other than 0 has a texture target enabled (kept by the enables and
+    #: glPopAttrib, update_multi); else draws look at unit 0 alone (the single-texture path)
+    multi: bool = False
     saved_params: dict[int, dict[str, Any]] | None = None
+
+    def update_multi(self) -> None:
+        self.multi = any(u.enabled_1d or u.enabled_2d for u in self.units[1:])
