@@ -683,6 +683,7 @@ def test_push_pop_restores_every_unit(diff, bit):
         for u in range(3):
             k = 1 + 8 * u + 6
             assert ours[k] == (0.0, 0.0, 0.0, 1.0)
+            assert mesa[k] == ((0.25 * u, 0.5, 0.0, 1.0) if u else (0.0, 0.0, 0.0, 1.0))
             ours[k] = mesa[k] = None
     assert ours == mesa
 
