@@ -14,6 +14,7 @@ out vec4 frag_color;
 #ifdef TEXTURE
 // Texture unit i samples u_texture[i]; its codes (glemu/render/shader_key.py) are entries of
 // these constant arrays: TEX_ENV 0 (unit disabled) 1 REPLACE 2 MODULATE 3 DECAL 4 BLEND 5 ADD;
+// 6 COMBINE (shaders/texture_combine.glsl);
 // TEX_FORMAT 1 ALPHA 2 LUMINANCE 3 LUMINANCE_ALPHA 4 INTENSITY 5 RGB 6 RGBA; TEX_CLAMP the
 // GL_CLAMP work (glemu_texture_lookup); TEX_1D 1 for a GL_TEXTURE_1D texture.
 uniform sampler2D u_texture[TEX_UNITS];
@@ -104,18 +105,25 @@ bool glemu_front_facing() {
 #ifdef TEXTURE
 // Texture functions of Table 3.22 (GL 2.1) for texture unit ``unit``: ``cf`` is the colour
 // the previous unit produced (the primary colour for unit 0, section 3.8.13), ``t`` the texel.
+// The texture source colour (C_t, A_t) of unit ``unit``'s texel ``t``, by its base format
+// (Table 3.21).
+vec4 glemu_texel_colour(int unit, vec4 t) {
+    int format = TEX_FORMAT[unit];
+    if (format == 1) return vec4(vec3(0.0), t.a);
+    if (format == 2) return vec4(t.rrr, 1.0);
+    if (format == 3) return vec4(t.rrr, t.a);
+    if (format == 4) return t.rrrr;
+    if (format == 5) return vec4(t.rgb, 1.0);
+    return t;
+}
+
 vec4 glemu_texture_env(int unit, vec4 cf, vec4 t) {
     int format = TEX_FORMAT[unit];
     int env = TEX_ENV[unit];
-    vec3 ct; float at;
+    vec4 source = glemu_texel_colour(unit, t);
+    vec3 ct = source.rgb; float at = source.a;
     bool has_rgb = format != 1;
     bool has_alpha = format == 1 || format == 3 || format == 4 || format == 6;
-    if (format == 1) { ct = vec3(0.0); at = t.a; }
-    else if (format == 2) { ct = t.rrr; at = 1.0; }
-    else if (format == 3) { ct = t.rrr; at = t.a; }
-    else if (format == 4) { ct = t.rrr; at = t.r; }
-    else if (format == 5) { ct = t.rgb; at = 1.0; }
-    else { ct = t.rgb; at = t.a; }
     vec3 c = cf.rgb; float a = cf.a;
     if (env == 1) {
         if (has_rgb) c = ct;
@@ -161,9 +169,19 @@ vec4 glemu_texture_lookup(int unit, sampler2D s, vec4 tc) {
 }
 
 // Texture unit i's step of the chain (section 3.8.13), in unit order.
+#ifdef TEX_COMBINE
+#include "texture_combine.glsl"
+#define GLEMU_TEXEL(i) \
+    g_texel[i] = TEX_ENV[i] != 0 ? glemu_texture_lookup(i, u_texture[i], v_in.texcoord[i]) \
+                                 : vec4(0.0);
+#define GLEMU_TEXTURE_UNIT(i) \
+    if (TEX_ENV[i] == 6) color = glemu_texture_combine(i, color, primary); \
+    else if (TEX_ENV[i] != 0) color = glemu_texture_env(i, color, g_texel[i]);
+#else
 #define GLEMU_TEXTURE_UNIT(i) \
     if (TEX_ENV[i] != 0) \
         color = glemu_texture_env(i, color, glemu_texture_lookup(i, u_texture[i], v_in.texcoord[i]));
+#endif
 #endif
 
 #if defined(LIGHTING) && defined(PHONG)
@@ -240,6 +258,30 @@ void main() {
     gl_FragDepth = u_pixel_depth.x;
 #endif
     vec4 color = primary;
+#ifdef TEX_COMBINE
+    GLEMU_TEXEL(0)
+#if TEX_UNITS > 1
+    GLEMU_TEXEL(1)
+#endif
+#if TEX_UNITS > 2
+    GLEMU_TEXEL(2)
+#endif
+#if TEX_UNITS > 3
+    GLEMU_TEXEL(3)
+#endif
+#if TEX_UNITS > 4
+    GLEMU_TEXEL(4)
+#endif
+#if TEX_UNITS > 5
+    GLEMU_TEXEL(5)
+#endif
+#if TEX_UNITS > 6
+    GLEMU_TEXEL(6)
+#endif
+#if TEX_UNITS > 7
+    GLEMU_TEXEL(7)
+#endif
+#endif
 #ifdef TEXTURE
     GLEMU_TEXTURE_UNIT(0)
 #if TEX_UNITS > 1

@@ -883,14 +883,6 @@ def test_units_past_the_maximum(diff):
     diff.glemu.reset()
 
 
-def test_combine_still_not_emulated_on_every_unit(diff):
-    diff.glemu.reset()
-    EG.glActiveTexture(EG.GL_TEXTURE3)
-    with pytest.raises(NotEmulatedError):
-        EG.glTexEnvi(EG.GL_TEXTURE_ENV, EG.GL_TEXTURE_ENV_MODE, EG.GL_COMBINE)
-    diff.glemu.reset()
-
-
 def test_single_unit_programs_keep_the_narrow_layout(diff):
     """Untextured and unit-0-only draws build the programs they always did: no coordinate
     sets beyond 0, 15-float vertices (the fast paths are unchanged)."""

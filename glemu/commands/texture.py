@@ -15,6 +15,7 @@ import numpy as np
 
 from glemu import _enums as E
 from glemu.commands import pixels as PX
+from glemu.commands import texture_combine as TC
 from glemu.commands.errors import check_enum, invalid_enum, invalid_operation, invalid_value
 from glemu.error import NotEmulatedError
 from glemu.state import next_serial
@@ -65,7 +66,7 @@ _MAG_FILTERS = {_NEAREST, _LINEAR}
 _WRAPS = {int(E.GL_CLAMP), int(E.GL_REPEAT), int(E.GL_CLAMP_TO_EDGE),
           int(E.GL_CLAMP_TO_BORDER), int(E.GL_MIRRORED_REPEAT)}
 _ENV_MODES = {int(E.GL_MODULATE), int(E.GL_DECAL), int(E.GL_BLEND), int(E.GL_REPLACE),
-              int(E.GL_ADD)}
+              int(E.GL_ADD), int(E.GL_COMBINE)}
 _TARGETS = {GL_TEXTURE_1D, GL_TEXTURE_2D}
 _OTHER_TARGETS = {int(E.GL_TEXTURE_3D): "GL_TEXTURE_3D",
                   int(E.GL_TEXTURE_CUBE_MAP): "GL_TEXTURE_CUBE_MAP"}
@@ -577,8 +578,6 @@ def tex_env(ctx, target, pname, values, vector: bool, integer: bool) -> None:
     unit = ctx.state.texture.units[ctx.state.texture.active]
     if p == int(E.GL_TEXTURE_ENV_MODE):
         m = int(values[0])
-        if m == int(E.GL_COMBINE):
-            raise NotEmulatedError("glTexEnv(GL_TEXTURE_ENV_MODE, GL_COMBINE)")
         unit.env_mode = check_enum(m, _ENV_MODES, "texture environment mode")
     elif p == int(E.GL_TEXTURE_ENV_COLOR):
         vals = list(values[:4]) if vector else [values[0], 0, 0, 0]
@@ -589,10 +588,8 @@ def tex_env(ctx, target, pname, values, vector: bool, integer: bool) -> None:
             cols = [float(v) for v in vals]
         unit.env_color = tuple(min(max(float(np.float32(c)), 0.0), 1.0) for c in cols)
         ctx.state.fragment_serial = next_serial()
-    elif p in (int(E.GL_COMBINE_RGB), int(E.GL_COMBINE_ALPHA)) or (
-            int(E.GL_SOURCE0_RGB) <= p <= int(E.GL_OPERAND2_ALPHA)) or p in (
-            int(E.GL_RGB_SCALE), int(E.GL_ALPHA_SCALE)):
-        raise NotEmulatedError("glTexEnv of the GL_COMBINE parameters")
+    elif p in TC.PNAMES:
+        TC.set_parameter(unit, p, values[0])
     else:
         raise invalid_enum(f"glTexEnv parameter 0x{p:X}")
 
@@ -606,7 +603,7 @@ def get_tex_env(ctx, target, pname) -> tuple:
         return (unit.env_mode,)
     if p == int(E.GL_TEXTURE_ENV_COLOR):
         return unit.env_color
-    raise invalid_enum(f"glGetTexEnv parameter 0x{p:X}")
+    return TC.get_parameter(unit, p)
 
 
 # -- glPushAttrib(GL_TEXTURE_BIT) ------------------------------------------------------------------

@@ -28,13 +28,14 @@ from glemu.render.shader_key import (
     SMOOTH,
     TEX_ENV_CODES,
     ShaderKey,
+    combiner_codes,
     texgen_codes,
 )
 from glemu.render.textures import TextureManager, clamp_code, is_complete
 from glemu.state import GLState
 
 GL_FLAT, GL_PHONG_WIN = 0x1D00, 0x80EA
-GL_TEXTURE_1D, GL_TEXTURE_2D = 0x0DE0, 0x0DE1
+GL_TEXTURE_1D, GL_TEXTURE_2D, GL_COMBINE = 0x0DE0, 0x0DE1, 0x8570
 GL_POINT, GL_LINE, GL_FILL = 0x1B00, 0x1B01, 0x1B02
 GL_FRONT, GL_BACK, GL_FRONT_AND_BACK, GL_CCW = 0x0404, 0x0405, 0x0408, 0x0901
 _FACE_BITS = {GL_FRONT: 1, GL_BACK: 2, GL_FRONT_AND_BACK: 3}
@@ -110,8 +111,11 @@ class Renderer:
             return None, None
         if tex is None or not is_complete(tex):
             return None, None
-        return (TEX_ENV_CODES[unit.env_mode], tex.levels[tex.base_level].base,
-                clamp_code(tex), one_d), tex
+        entry = (TEX_ENV_CODES[unit.env_mode], tex.levels[tex.base_level].base,
+                 clamp_code(tex), one_d)
+        if unit.env_mode == GL_COMBINE:
+            entry += (combiner_codes(unit),)
+        return entry, tex
 
     def _texture_key(self):
         """Per texture unit up to the last that textures: its key entry (or None) and its

@@ -14,7 +14,29 @@ from glemu.render.uniforms import PALETTE_SIZE
 # Shade model codes.
 SMOOTH, FLAT, PHONG = 0, 1, 2
 # Texture environment modes (TEX_ENV in ff.frag) and base formats (TEX_FORMAT).
-TEX_ENV_CODES = {0x1E01: 1, 0x2100: 2, 0x2101: 3, 0x0BE2: 4, 0x0104: 5}  # REPLACE MODULATE DECAL BLEND ADD
+# REPLACE MODULATE DECAL BLEND ADD COMBINE
+TEX_ENV_CODES = {0x1E01: 1, 0x2100: 2, 0x2101: 3, 0x0BE2: 4, 0x0104: 5, 0x8570: 6}
+#: GL_COMBINE (section 3.8.13): function, source and operand codes of the fragment stage's
+#: combiner (shaders/texture_combine.glsl).  REPLACE MODULATE ADD ADD_SIGNED INTERPOLATE
+#: SUBTRACT DOT3_RGB DOT3_RGBA; TEXTURE CONSTANT PRIMARY_COLOR PREVIOUS, then TEXTURE0 + n as
+#: 10 + n; SRC_COLOR ONE_MINUS_SRC_COLOR SRC_ALPHA ONE_MINUS_SRC_ALPHA.
+COMBINE_FUNCTION_CODES = {0x1E01: 1, 0x2100: 2, 0x0104: 3, 0x8574: 4, 0x8575: 5, 0x84E7: 6,
+                          0x86AE: 7, 0x86AF: 8}
+COMBINE_SOURCE_CODES = {0x1702: 0, 0x8576: 1, 0x8577: 2, 0x8578: 3,
+                        **{0x84C0 + n: 10 + n for n in range(8)}}
+COMBINE_OPERAND_CODES = {0x0300: 0, 0x0301: 1, 0x0302: 2, 0x0303: 3}
+
+
+def combiner_codes(unit) -> tuple[int, ...]:
+    """The 16 codes of a GL_COMBINE unit's combiner (its shader key entry): the RGB and alpha
+    functions, sources and operands, and the two scales (1, 2, 4)."""
+    f, s, o = COMBINE_FUNCTION_CODES, COMBINE_SOURCE_CODES, COMBINE_OPERAND_CODES
+    return (f[unit.combine_rgb], f[unit.combine_alpha],
+            *(s[x] for x in unit.source_rgb), *(s[x] for x in unit.source_alpha),
+            *(o[x] for x in unit.operand_rgb), *(o[x] for x in unit.operand_alpha),
+            int(unit.rgb_scale), int(unit.alpha_scale))
+
+
 #: glTexGen modes -> TEXGEN_x codes (ff.vert): OBJECT_LINEAR EYE_LINEAR SPHERE_MAP REFLECTION_MAP
 #: NORMAL_MAP.
 TEXGEN_CODES = {0x2401: 1, 0x2400: 2, 0x2402: 3, 0x8512: 4, 0x8511: 5}
@@ -124,6 +146,10 @@ class ShaderKey:
             d["TEX_FORMATS"] = ", ".join(str(u[1]) for u in units)
             d["TEX_CLAMPS"] = ", ".join(str(u[2]) for u in units)
             d["TEX_1DS"] = ", ".join("1" if u[3] else "0" for u in units)
+            if any(u[0] == 6 for u in units):
+                d["TEX_COMBINE"] = "1"
+                d["TEX_COMBINES"] = ", ".join(
+                    str(c) for u in units for c in (u[4] if u[0] == 6 else (0,) * 16))
             if any(u[2] & 4 for u in units):
                 d["TEX_LOD"] = "1"
         d["FOG_MODE"] = str(self.fog)

@@ -93,6 +93,16 @@ class TextureUnit:
     bound_2d: int = 0
     env_mode: int = GL_MODULATE
     env_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+    #: The GL_COMBINE environment (section 3.8.13, Table 6.23's initial values): functions,
+    #: sources and operands of the three arguments, for RGB and alpha, and the scales.
+    combine_rgb: int = GL_MODULATE
+    combine_alpha: int = GL_MODULATE
+    source_rgb: tuple[int, int, int] = (0x1702, 0x8578, 0x8576)  # TEXTURE PREVIOUS CONSTANT
+    source_alpha: tuple[int, int, int] = (0x1702, 0x8578, 0x8576)
+    operand_rgb: tuple[int, int, int] = (0x0300, 0x0300, 0x0302)  # SRC_COLOR x2, SRC_ALPHA
+    operand_alpha: tuple[int, int, int] = (0x0302, 0x0302, 0x0302)  # SRC_ALPHA
+    rgb_scale: float = 1.0
+    alpha_scale: float = 1.0
     gen_enabled: tuple[bool, bool, bool, bool] = (False, False, False, False)
     #: Texture coordinate generation (section 2.11.4, Table 6.22), per coordinate S, T, R, Q:
     #: the mode, the object plane and the eye plane (stored as transformed by the inverse
