@@ -10,6 +10,10 @@ GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT, GL_MODULATE = 0x2702, 0x2601, 0x
 GL_LUMINANCE = 0x1909
 GL_EYE_LINEAR = 0x2400
 GL_TEXTURE_1D = 0x0DE0
+#: Texture units (GL_MAX_TEXTURE_UNITS) and coordinate sets (GL_MAX_TEXTURE_COORDS), as Mesa's
+#: compatibility profile has them (both 8).  glemu emulates no shaders, so its
+#: GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS is this number too.
+MAX_TEXTURE_UNITS = 8
 #: Where a context's texture objects keep object 0 of GL_TEXTURE_1D (that of GL_TEXTURE_2D is at
 #: name 0): each target has its own default object (section 3.8.12).
 DEFAULT_1D_KEY = -1
@@ -89,6 +93,16 @@ class TextureUnit:
     bound_2d: int = 0
     env_mode: int = GL_MODULATE
     env_color: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 0.0)
+    #: The GL_COMBINE environment (section 3.8.13, Table 6.23's initial values): functions,
+    #: sources and operands of the three arguments, for RGB and alpha, and the scales.
+    combine_rgb: int = GL_MODULATE
+    combine_alpha: int = GL_MODULATE
+    source_rgb: tuple[int, int, int] = (0x1702, 0x8578, 0x8576)  # TEXTURE PREVIOUS CONSTANT
+    source_alpha: tuple[int, int, int] = (0x1702, 0x8578, 0x8576)
+    operand_rgb: tuple[int, int, int] = (0x0300, 0x0300, 0x0302)  # SRC_COLOR x2, SRC_ALPHA
+    operand_alpha: tuple[int, int, int] = (0x0302, 0x0302, 0x0302)  # SRC_ALPHA
+    rgb_scale: float = 1.0
+    alpha_scale: float = 1.0
     gen_enabled: tuple[bool, bool, bool, bool] = (False, False, False, False)
     #: Texture coordinate generation (section 2.11.4, Table 6.22), per coordinate S, T, R, Q:
     #: the mode, the object plane and the eye plane (stored as transformed by the inverse
@@ -103,12 +117,21 @@ class TextureUnit:
 
 @dataclass
 class TextureState:
-    """GL_TEXTURE_BIT, for the texture units glemu emulates.
+    """GL_TEXTURE_BIT: every texture unit's state (Tables 6.19 - 6.22) and the active unit.
 
     ``saved_params``: only on a copy pushed by glPushAttrib - the parameters of the objects
     that were bound (section 6.1.14 lists them under GL_TEXTURE_BIT), restored by glPopAttrib.
     """
 
-    units: list[TextureUnit] = field(default_factory=lambda: [TextureUnit()])
+    units: list[TextureUnit] = field(
+        default_factory=lambda: [TextureUnit() for _ in range(MAX_TEXTURE_UNITS)])
+    #: GL_ACTIVE_TEXTURE - GL_TEXTURE0 (section 3.8.16): the unit glTexEnv, glTexGen,
+    #: glBindTexture, the texture enables and the GL_TEXTURE matrix stack address.
     active: int = 0
+    #: derived: a unit other than 0 has a texture target enabled (kept by the enables and
+    #: glPopAttrib, update_multi); else draws look at unit 0 alone (the single-texture path)
+    multi: bool = False
     saved_params: dict[int, dict[str, Any]] | None = None
+
+    def update_multi(self) -> None:
+        self.multi = any(u.enabled_1d or u.enabled_2d for u in self.units[1:])
