@@ -6,7 +6,13 @@
     v_out.back = w.x * v_in[0].back + w.y * v_in[1].back + w.z * v_in[2].back;
     v_out.front2 = w.x * v_in[0].front2 + w.y * v_in[1].front2 + w.z * v_in[2].front2;
     v_out.back2 = w.x * v_in[0].back2 + w.y * v_in[1].back2 + w.z * v_in[2].back2;
+#ifdef TEXTURE
+    for (int k = 0; k < TEX_UNITS; ++k)
+        v_out.texcoord[k] = w.x * v_in[0].texcoord[k] + w.y * v_in[1].texcoord[k]
+            + w.z * v_in[2].texcoord[k];
+#else
     v_out.texcoord = w.x * v_in[0].texcoord + w.y * v_in[1].texcoord + w.z * v_in[2].texcoord;
+#endif
     v_out.fogcoord = w.x * v_in[0].fogcoord + w.y * v_in[1].fogcoord + w.z * v_in[2].fogcoord;
     v_out.eye_pos = w.x * v_in[0].eye_pos + w.y * v_in[1].eye_pos + w.z * v_in[2].eye_pos;
     v_out.eye_normal = w.x * v_in[0].eye_normal + w.y * v_in[1].eye_normal

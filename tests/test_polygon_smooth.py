@@ -329,3 +329,39 @@ def test_state_like_mesa(diff):
 
     assert glemu_query(diff, fn) == mesa_query(diff, fn) == [
         False, True, True, False, True, False, True, 0x1102]
+
+
+def test_two_texture_units_through_the_widened_triangles(diff):
+    """Coordinate sets 0 and 1 (one given per vertex, one current) reach the fragments of the
+    widened triangles: fully covered pixels have Mesa's colours."""
+    def scene(gl, smooth):
+        _ortho(gl)
+        if smooth:
+            gl.glEnable(gl.GL_POLYGON_SMOOTH)
+        textures = gl.glGenTextures(2)
+        for unit, tex in enumerate(textures):
+            gl.glActiveTexture(gl.GL_TEXTURE0 + unit)
+            gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+            img = np.random.default_rng(unit).integers(0, 256, (4, 4, 3), dtype=np.uint8)
+            gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 4, 4, 0, gl.GL_RGB,
+                            gl.GL_UNSIGNED_BYTE, img)
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+            gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glMultiTexCoord2f(gl.GL_TEXTURE1, 0.6, 0.3)
+        gl.glBegin(gl.GL_QUADS)
+        for (s, t), v in zip(((0, 0), (1, 0), (1, 1), (0, 1)), QUAD):
+            gl.glMultiTexCoord2f(gl.GL_TEXTURE0, s, t)
+            gl.glVertex2f(*v)
+        gl.glEnd()
+        for unit in (1, 0):
+            gl.glActiveTexture(gl.GL_TEXTURE0 + unit)
+            gl.glDisable(gl.GL_TEXTURE_2D)
+        gl.glDeleteTextures(textures)
+
+    mesa = diff.mesa_frame(lambda gl: scene(gl, False))
+    ours = diff.glemu_frame(lambda gl: scene(gl, True))
+    full = ours[..., 3] == 255
+    assert full.sum() > 1500
+    d = np.abs(mesa.astype(int) - ours.astype(int))[..., :3].max(axis=2)
+    assert (d[full] > 1).sum() == 0

@@ -555,6 +555,7 @@ class Renderer:
                                           0.0, 0.0, 0.0)
         self.pipeline.apply(st, cull=_CULL_FOR_KEEP[keep],
                             clip_mask=key.clip_mask, base_mode=P.GL_TRIANGLES)
+        self._constant_texcoords(key, prog, self.poly_stream)
         self.poly_stream.vao(prog, materials=pv_mat, edges=True, indexed=False,
                              outline=True).render(P.GL_TRIANGLES, vertices=len(corner))
         self.draw_calls += 1
