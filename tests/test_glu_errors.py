@@ -66,8 +66,7 @@ def test_tokens_match_pyopengl():
     assert EGLU.GLU_SMOOTH is __import__("glemu.shapes.quadrics").shapes.quadrics.GLU_SMOOTH
 
 
-@pytest.mark.parametrize("name", ["gluNewTess", "gluTessCallback", "gluBeginPolygon",
-                                  "gluNewNurbsRenderer", "gluNurbsSurface"])
+@pytest.mark.parametrize("name", ["gluNewNurbsRenderer", "gluNurbsSurface"])
 def test_not_emulated(name):
     with pytest.raises(NotEmulatedError) as e:
         getattr(EGLU, name)()

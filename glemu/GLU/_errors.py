@@ -116,11 +116,6 @@ def gluCheckExtension(extName, extString):
 
 
 _NOT_EMULATED = (
-    # the polygon tessellator (GLU 1.3, section 5)
-    "gluNewTess", "gluDeleteTess", "gluTessBeginPolygon", "gluTessBeginContour",
-    "gluTessVertex", "gluTessEndContour", "gluTessEndPolygon", "gluTessCallback",
-    "gluTessProperty", "gluGetTessProperty", "gluTessNormal", "gluBeginPolygon",
-    "gluNextContour", "gluEndPolygon",
     # NURBS (GLU 1.3, section 7)
     "gluNewNurbsRenderer", "gluDeleteNurbsRenderer", "gluBeginCurve", "gluEndCurve",
     "gluBeginSurface", "gluEndSurface", "gluBeginTrim", "gluEndTrim", "gluNurbsCurve",
@@ -132,7 +127,7 @@ _NOT_EMULATED = (
 
 def _not_emulated(name: str):
     def fn(*args, **kwargs):
-        raise NotEmulatedError(name, "the GLU tessellator and NURBS are not emulated")
+        raise NotEmulatedError(name, "GLU NURBS are not emulated")
 
     fn.__name__ = fn.__qualname__ = name
     fn.__doc__ = f"{name} is not emulated by glemu; calling it raises NotEmulatedError."

@@ -1,0 +1,539 @@
+"""The planar geometry of the GLU tessellator (GLU 1.3 specification, section 5): the
+arrangement of the contours, the winding rules, and a triangulation of the region they select.
+
+Everything here works on the contours projected into the sweep plane (s, t) and on vertex ids;
+the caller (:mod:`glemu.GLU._tess`) owns the 3-D coordinates and the user's vertex data, and is
+asked to create each new vertex (``new_vertex``) and to merge coincident ones (``merge``).
+
+The rules are libGLU's (its tessellator is Eric Veach's sweep; this is an independent
+implementation of the same geometry, not of the same sweep):
+
+* vertices with identical (s, t) are one vertex; a vertex lying on another edge splits it; two
+  edges crossing at an interior point meet at a new vertex whose data the combine callback
+  gives; collinear overlapping edges are one edge, their windings added;
+* the winding number of a region is the signed number of times the contours go around it
+  (counter-clockwise positive in (s, t)); a region is inside where the winding rule says so;
+* the output covers exactly the inside regions, with triangles counter-clockwise in (s, t),
+  using only arrangement vertices (no new points).  The triangulation is y-monotone
+  decomposition by a plane sweep (helpers at merge and split vertices), then each monotone
+  face by the classic stack walk.
+"""
+from __future__ import annotations
+
+import functools
+import math
+from typing import Callable
+
+import numpy as np
+
+WINDING_ODD, WINDING_NONZERO, WINDING_POSITIVE, WINDING_NEGATIVE, WINDING_ABS_GEQ_TWO = (
+    100130, 100131, 100132, 100133, 100134)
+
+#: crossings closer than this (as a fraction of either segment) to a segment's end are taken
+#: to pass through that end: they come from the rounding of a split point of an earlier round.
+_SNAP = 1e-10
+
+#: the most rounds of edge splitting; each round splits at the crossings the previous round's
+#: (rounded) split points made.  One round suffices unless three edges cross near one point.
+_MAX_ROUNDS = 8
+
+
+def inside(winding: np.ndarray, rule: int) -> np.ndarray:
+    """GLU 1.3, section 5.4 (GLU_TESS_WINDING_RULE): which winding numbers are inside."""
+    if rule == WINDING_ODD:
+        return (winding & 1) == 1
+    if rule == WINDING_NONZERO:
+        return winding != 0
+    if rule == WINDING_POSITIVE:
+        return winding > 0
+    if rule == WINDING_NEGATIVE:
+        return winding < 0
+    return np.abs(winding) >= 2
+
+
+def _orient(a, b, c) -> float:
+    return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+
+
+def _lex_less(p, q) -> bool:
+    """libGLU's sweep order: by s, then by t."""
+    return p[0] < q[0] or (p[0] == q[0] and p[1] < q[1])
+
+
+class Arrangement:
+    """The contours cut into non-crossing edges between arrangement vertices.
+
+    ``points`` is the (s, t) list of all vertices (input ones first, then the intersections);
+    ``edges`` maps (a, b) with a < b to the net number of times the contours run a -> b.
+    """
+
+    def __init__(self, points: list[tuple[float, float]], contours: list[list[int]],
+                 merge: Callable[[int, int], None],
+                 new_vertex: Callable[[int, tuple[float, float], tuple[int, int, int, int],
+                                       tuple[float, float, float, float]], None]) -> None:
+        self.points = list(points)
+        self._new_vertex = new_vertex
+        self._made: list[tuple[tuple[float, float], int]] = []
+        segments = self._segments(contours, merge)
+        self.edges = self._cut(segments)
+
+    def _segments(self, contours, merge) -> list[tuple[int, int]]:
+        """Coincident vertices become one (the first given; ``merge`` tells the caller), and
+        each contour its closed list of non-degenerate segments."""
+        canon: dict[tuple[float, float], int] = {}
+        segments = []
+        for contour in contours:
+            ids = []
+            for v in contour:
+                key = self.points[v]
+                c = canon.setdefault(key, v)
+                if c != v:
+                    merge(c, v)
+                if not ids or ids[-1] != c:
+                    ids.append(c)
+            while len(ids) > 1 and ids[0] == ids[-1]:
+                ids.pop()
+            if len(ids) > 1:
+                segments += [(ids[k - 1], ids[k]) for k in range(len(ids))]
+        return segments
+
+    def _cut(self, segments: list[tuple[int, int]]) -> dict[tuple[int, int], int]:
+        """Split until no segment has a vertex on its interior and no two cross: vertices
+        on segments first (so that collinear overlaps become shared edges, whose crossings
+        are then computed once), then crossings."""
+        edges = self._merged((a, b, 1) for a, b in segments)
+        for _ in range(_MAX_ROUNDS):
+            if len(edges) < 2:
+                break
+            keys = list(edges)
+            splits = self._on_segments(keys) or self._crossings(keys)
+            if not splits:
+                break
+            pieces = []
+            for k, (a, b) in enumerate(keys):
+                inner = splits.get(k)
+                if not inner:
+                    pieces.append((a, b, edges[(a, b)]))
+                    continue
+                pa, pb = self.points[a], self.points[b]
+                dx, dy = pb[0] - pa[0], pb[1] - pa[1]
+                order = sorted(set(inner), key=lambda v: (self.points[v][0] - pa[0]) * dx
+                               + (self.points[v][1] - pa[1]) * dy)
+                chain = [a, *order, b]
+                pieces += [(chain[i], chain[i + 1], edges[(a, b)])
+                           for i in range(len(chain) - 1) if chain[i] != chain[i + 1]]
+            edges = self._merged(pieces)
+        return edges
+
+    @staticmethod
+    def _merged(pieces) -> dict[tuple[int, int], int]:
+        """Edges keyed (a, b), a < b, with the net number of times the contours run a -> b
+        (edges run as often both ways bound nothing and are dropped)."""
+        edges: dict[tuple[int, int], int] = {}
+        for a, b, w in pieces:
+            key, w = ((a, b), w) if a < b else ((b, a), -w)
+            edges[key] = edges.get(key, 0) + w
+        return {k: w for k, w in edges.items() if w}
+
+    def _arrays(self, keys):
+        P = np.asarray(self.points, dtype=np.float64)
+        S = np.asarray(keys, dtype=np.int64)
+        return P, S, P[S[:, 0]], P[S[:, 1]]
+
+    def _on_segments(self, keys) -> dict[int, list[int]]:
+        """Vertices lying on a segment's interior (T-junctions, collinear overlaps)."""
+        P, S, A, B = self._arrays(keys)
+        D = B - A
+        vids = np.unique(S)
+        rel = P[vids][None, :, :] - A[:, None, :]
+        cross = D[:, None, 0] * rel[:, :, 1] - D[:, None, 1] * rel[:, :, 0]
+        dot = D[:, None, 0] * rel[:, :, 0] + D[:, None, 1] * rel[:, :, 1]
+        length2 = (D * D).sum(axis=1)[:, None]
+        on = (cross == 0) & (dot > 0) & (dot < length2)
+        on &= (vids[None, :] != S[:, 0:1]) & (vids[None, :] != S[:, 1:2])
+        splits: dict[int, list[int]] = {}
+        for k, j in zip(*np.nonzero(on)):
+            splits.setdefault(int(k), []).append(int(vids[j]))
+        return splits
+
+    def _crossings(self, keys) -> dict[int, list[int]]:
+        """Pairs of segments crossing at a point interior to both."""
+        P, S, A, B = self._arrays(keys)
+
+        def orient(p, q, r):
+            return ((q[..., 0] - p[..., 0]) * (r[..., 1] - p[..., 1])
+                    - (q[..., 1] - p[..., 1]) * (r[..., 0] - p[..., 0]))
+
+        Ai, Bi, Aj, Bj = A[:, None], B[:, None], A[None, :], B[None, :]
+        o1, o2 = orient(Ai, Bi, Aj), orient(Ai, Bi, Bj)
+        o3, o4 = orient(Aj, Bj, Ai), orient(Aj, Bj, Bi)
+        # segments sharing an end meet there (rounding cannot make them cross)
+        shared = ((S[:, None, 0] == S[None, :, 0]) | (S[:, None, 0] == S[None, :, 1])
+                  | (S[:, None, 1] == S[None, :, 0]) | (S[:, None, 1] == S[None, :, 1]))
+        # and must overlap (nearly collinear pieces can pass the sign tests by rounding)
+        lo, hi = np.minimum(A, B), np.maximum(A, B)
+        boxes = ((lo[:, None] <= hi[None, :]) & (lo[None, :] <= hi[:, None])).all(axis=2)
+        ii, jj = np.nonzero(np.triu((o1 * o2 < 0) & (o3 * o4 < 0) & ~shared & boxes, 1))
+        splits: dict[int, list[int]] = {}
+        if not len(ii):
+            return splits
+        canon: dict[tuple[float, float], int] = {}
+        for v, p in enumerate(self.points):
+            canon.setdefault(p, v)
+        u = o3[ii, jj] / (o3[ii, jj] - o4[ii, jj])  # where the crossing lies along i (0 .. 1)
+        t = o1[ii, jj] / (o1[ii, jj] - o2[ii, jj])  # and along j
+        for i, j, ui, tj in zip(ii.tolist(), jj.tolist(), u.tolist(), t.tolist()):
+            # a crossing at an end of one segment (rounding of an earlier round's split
+            # point) makes that end a vertex on the other segment
+            if min(ui, 1.0 - ui) < _SNAP:
+                splits.setdefault(j, []).append(keys[i][0 if ui < 0.5 else 1])
+            elif min(tj, 1.0 - tj) < _SNAP:
+                splits.setdefault(i, []).append(keys[j][0 if tj < 0.5 else 1])
+            else:
+                v = self._crossing(keys[i], keys[j], canon)
+                splits.setdefault(i, []).append(v)
+                splits.setdefault(j, []).append(v)
+        return splits
+
+    def _crossing(self, e1, e2, canon) -> int:
+        """The vertex where segments ``e1`` and ``e2`` cross (an existing one when the crossing
+        falls on it).  The combine data are libGLU's: the right and left ends of the upper
+        edge, then of the lower edge, each pair weighted by the L1 distances of the crossing
+        from the other end (weights summing to 1/2 per edge)."""
+        P = self.points
+        # the same point however the two segments are given (direction, order)
+        (a, b), (c, d) = sorted((tuple(sorted((P[e1[0]], P[e1[1]]))),
+                                 tuple(sorted((P[e2[0]], P[e2[1]])))))
+        oa, ob = _orient(c, d, a), _orient(c, d, b)
+        u = oa / (oa - ob) if oa != ob else 0.5
+        x = (a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1]))
+        # keep the point inside both segments' bounding boxes
+        lo_s = max(min(a[0], b[0]), min(c[0], d[0]))
+        hi_s = min(max(a[0], b[0]), max(c[0], d[0]))
+        lo_t = max(min(a[1], b[1]), min(c[1], d[1]))
+        hi_t = min(max(a[1], b[1]), max(c[1], d[1]))
+        x = (min(max(x[0], lo_s), hi_s), min(max(x[1], lo_t), hi_t))
+        if x in canon:
+            return canon[x]
+        # three or more edges through one point: one vertex, whichever pair found it
+        tol = _SNAP * (abs(b[0] - a[0]) + abs(b[1] - a[1]) + abs(d[0] - c[0]) + abs(d[1] - c[1]))
+        for y, v in self._made:
+            if abs(y[0] - x[0]) + abs(y[1] - x[1]) <= tol:
+                return v
+
+        def ends(e):
+            p, q = e
+            return (q, p) if _lex_less(P[p], P[q]) else (p, q)  # (right, left)
+
+        r1, l1 = ends(e1)
+        r2, l2 = ends(e2)
+        # upper edge: the one above the other just left of the crossing
+        if _lex_less(P[l1], P[l2]):
+            second_upper = _orient(P[l1], P[r1], P[l2]) > 0
+        else:
+            second_upper = not _orient(P[l2], P[r2], P[l1]) > 0
+        if second_upper:
+            (r1, l1), (r2, l2) = (r2, l2), (r1, l1)
+        weights = []
+        for org, dst in ((r1, l1), (r2, l2)):
+            t1 = abs(P[org][0] - x[0]) + abs(P[org][1] - x[1])
+            t2 = abs(P[dst][0] - x[0]) + abs(P[dst][1] - x[1])
+            total = t1 + t2
+            weights += [0.5 * t2 / total, 0.5 * t1 / total] if total else [0.25, 0.25]
+        v = len(self.points)
+        self.points.append(x)
+        self._new_vertex(v, x, (r1, l1, r2, l2), tuple(weights))
+        canon[x] = v
+        self._made.append((x, v))
+        return v
+
+
+def side_windings(points, edges: dict[tuple[int, int], int]):
+    """The winding numbers on the left and right of each edge a -> b (a < b), by counting the
+    signed crossings of a ray from the edge's midpoint (half-open in t, so rays through
+    vertices count once).  Returns (keys, w, left, right) as arrays."""
+    keys = np.asarray(list(edges), dtype=np.int64).reshape(-1, 2)
+    w = np.fromiter(edges.values(), dtype=np.int64, count=len(edges))
+    P = np.asarray(points, dtype=np.float64)
+    A, B = P[keys[:, 0]], P[keys[:, 1]]
+    horizontal = A[:, 1] == B[:, 1]
+    # rays along +s; for horizontal edges along +t (the plane turned by -90 degrees)
+    excluded = _crossings(A, B, w, (A + B) * 0.5)
+    if horizontal.any():
+        rot = np.array([[0.0, -1.0], [1.0, 0.0]])  # (s, t) -> (t, -s)
+        Ar, Br = A @ rot, B @ rot
+        excluded_h = _crossings(Ar, Br, w, (Ar + Br) * 0.5)
+        excluded = np.where(horizontal, excluded_h, excluded)
+        A = np.where(horizontal[:, None], Ar, A)
+        B = np.where(horizontal[:, None], Br, B)
+    up = B[:, 1] > A[:, 1]
+    # just left of an upward edge its ray crosses the edge itself
+    left = np.where(up, excluded + w, excluded)
+    right = left - w
+    return keys, w, left, right
+
+
+def _crossings(A, B, w, M):
+    """For each point M[i], the signed count of edges j != i crossed by the ray M[i] + (x, 0),
+    x > 0 (each edge counts +w going up, -w going down)."""
+    up = B[:, 1] > A[:, 1]
+    lo = np.where(up[:, None], A, B)
+    hi = np.where(up[:, None], B, A)
+    c = np.where(up, w, -w)
+    mt = M[:, 1][:, None]
+    spans = (lo[None, :, 1] <= mt) & (mt < hi[None, :, 1])
+    o = ((hi[None, :, 0] - lo[None, :, 0]) * (mt - lo[None, :, 1])
+         - (hi[None, :, 1] - lo[None, :, 1]) * (M[:, 0][:, None] - lo[None, :, 0]))
+    hit = spans & (o > 0)
+    np.fill_diagonal(hit, False)
+    return (hit * c[None, :]).sum(axis=1)
+
+
+def region(points, edges, rule: int):
+    """The directed boundary edges of the inside region (inside on their left)."""
+    if not edges:
+        return []
+    keys, w, left, right = side_windings(points, edges)
+    inl, inr = inside(left, rule), inside(right, rule)
+    boundary = []
+    for (a, b), l_in, r_in in zip(keys.tolist(), inl.tolist(), inr.tolist()):
+        if l_in and not r_in:
+            boundary.append((a, b))
+        elif r_in and not l_in:
+            boundary.append((b, a))
+    return boundary
+
+
+def _angle_key(points, v):
+    """Sort key: counter-clockwise angle of v -> n from the +s axis, exact (half-plane, then
+    the sign of the cross product), so that it agrees with the orientation tests."""
+    pv = points[v]
+
+    def half(n):
+        dx, dy = points[n][0] - pv[0], points[n][1] - pv[1]
+        return 0 if (dy > 0 or (dy == 0 and dx > 0)) else 1
+
+    def cmp(m, n):
+        hm, hn = half(m), half(n)
+        if hm != hn:
+            return hm - hn
+        o = _orient(pv, points[m], points[n])
+        return -1 if o > 0 else (1 if o < 0 else 0)
+
+    return functools.cmp_to_key(cmp)
+
+
+class _Star:
+    """The edges at each vertex in counter-clockwise order, and the face walk on them."""
+
+    def __init__(self, points, undirected: list[tuple[int, int]]) -> None:
+        nbrs: dict[int, list[int]] = {}
+        for a, b in undirected:
+            nbrs.setdefault(a, []).append(b)
+            nbrs.setdefault(b, []).append(a)
+        self.order: dict[int, list[int]] = {}
+        self.index: dict[tuple[int, int], int] = {}
+        for v, ns in nbrs.items():
+            ns = sorted(set(ns), key=_angle_key(points, v))
+            self.order[v] = ns
+            for k, n in enumerate(ns):
+                self.index[(v, n)] = k
+
+    def next(self, u: int, v: int) -> int:
+        """After u -> v, the next edge of the face on the left leaves v clockwise-next from
+        v -> u."""
+        ns = self.order[v]
+        return ns[self.index[(v, u)] - 1]
+
+    def cycles(self, half_edges) -> list[list[int]]:
+        todo = set(half_edges)
+        out = []
+        for h in half_edges:
+            if h not in todo:
+                continue
+            cycle = []
+            u, v = h
+            while (u, v) in todo:
+                todo.discard((u, v))
+                cycle.append(u)
+                u, v = v, self.next(u, v)
+            out.append(cycle)
+        return out
+
+
+def boundary_loops(points, boundary: list[tuple[int, int]]) -> list[list[int]]:
+    """GLU_TESS_BOUNDARY_ONLY: the region's boundary as closed loops, inside on the left
+    (outer contours counter-clockwise, holes clockwise in (s, t))."""
+    star = _Star(points, boundary)
+    return star.cycles(boundary)
+
+
+def _monotone_diagonals(points, boundary: list[tuple[int, int]]) -> list[tuple[int, int]]:
+    """Diagonals cutting the region into faces monotone in the sweep order (s, then t): the
+    plane sweep keeps the boundary edges crossing the sweep line in order, each edge with the
+    inside above it holding its helper (the last vertex seen in the face above it); split
+    vertices connect to their helper, and merge vertices are connected by the next vertex
+    that meets their face."""
+    P = points
+    left_of: dict[int, list[int]] = {}   # edges ending at v (coming from the left), by id
+    right_of: dict[int, list[int]] = {}  # edges starting at v
+    edges = []  # (left vertex, right vertex, inside above)
+    for a, b in boundary:
+        if _lex_less(P[a], P[b]):
+            edges.append((a, b, True))
+        else:
+            edges.append((b, a, False))
+        k = len(edges) - 1
+        right_of.setdefault(edges[k][0], []).append(k)
+        left_of.setdefault(edges[k][1], []).append(k)
+    verts = sorted({v for e in edges for v in e[:2]}, key=lambda v: P[v])
+    active: list[int] = []  # edge ids bottom to top
+    helper: dict[int, tuple[int, bool]] = {}
+    diagonals: list[tuple[int, int]] = []
+
+    def below(k: int, v: int) -> bool:
+        """Edge k passes below vertex v."""
+        a, b, _ = edges[k]
+        return _orient(P[a], P[b], P[v]) > 0
+
+    for v in verts:
+        pv = P[v]
+        ending = left_of.get(v, [])
+        for k in ending:
+            h = helper.pop(k, None)
+            if h is not None and h[1]:
+                diagonals.append((h[0], v))
+        if ending:
+            gone = set(ending)
+            active = [k for k in active if k not in gone]
+        # the active edges below v: binary search
+        lo, hi = 0, len(active)
+        while lo < hi:
+            mid = (lo + hi) // 2
+            if below(active[mid], v):
+                lo = mid + 1
+            else:
+                hi = mid
+        pos = lo
+        eb = active[pos - 1] if pos > 0 else None
+        starting = right_of.get(v, [])
+        if eb is not None and edges[eb][2]:  # v lies in (or on) a face above eb
+            h = helper[eb]
+            if not ending or h[1]:
+                diagonals.append((h[0], v))
+            et = active[pos] if pos < len(active) else None
+            inside_above = et is not None and not edges[et][2]
+            helper[eb] = (v, bool(ending) and not starting and inside_above)
+        if starting:
+            new = sorted(starting, key=lambda k: math.atan2(P[edges[k][1]][1] - pv[1],
+                                                            P[edges[k][1]][0] - pv[0]))
+            active[pos:pos] = new
+            for k in new:
+                if edges[k][2]:
+                    helper[k] = (v, False)
+    return diagonals
+
+
+def _triangulate_monotone(P, cycle: list[int], out: list[tuple[int, int, int]]) -> bool:
+    """Triangulate a face monotone in the sweep order (counter-clockwise ``cycle``); False
+    when the face is not monotone."""
+    n = len(cycle)
+    if n < 3:
+        return True
+    keys = [P[v] for v in cycle]
+    i0 = min(range(n), key=lambda k: keys[k])
+    i1 = max(range(n), key=lambda k: keys[k])
+    # counter-clockwise from the leftmost vertex runs along the lower chain
+    lower, upper = [], []
+    k = i0
+    while k != i1:
+        lower.append(cycle[k])
+        k = (k + 1) % n
+    k = i0
+    while k != i1:
+        k = (k - 1) % n
+        if k != i1:
+            upper.append(cycle[k])
+    for chain in (lower, upper):
+        for a, b in zip(chain, chain[1:]):
+            if not P[a] < P[b]:
+                return False
+    chain_of = {v: 0 for v in lower}
+    chain_of.update({v: 1 for v in upper})
+    first, last = cycle[i0], cycle[i1]
+    order = sorted(cycle, key=lambda v: P[v])
+    if order[0] != first or order[-1] != last or len(set(cycle)) != n:
+        return False
+
+    def emit(a, b, c):
+        o = _orient(P[a], P[b], P[c])
+        if o > 0:
+            out.append((a, b, c))
+        elif o < 0:
+            out.append((a, c, b))
+
+    stack = [order[0], order[1]]
+    for u in order[2:-1]:
+        cu = chain_of[u]
+        if cu != chain_of.get(stack[-1], -1):
+            for a, b in zip(stack, stack[1:]):
+                emit(u, a, b)
+            stack = [stack[-1], u]
+        else:
+            top = stack.pop()
+            while stack:
+                o = _orient(P[u], P[top], P[stack[-1]])
+                # the diagonal u - stack[-1] is inside when the turn is convex
+                if (o < 0) if cu == 0 else (o > 0):
+                    emit(u, top, stack[-1])
+                    top = stack.pop()
+                else:
+                    break
+            stack += [top, u]
+    for a, b in zip(stack, stack[1:]):
+        emit(last, a, b)
+    return True
+
+
+def _ear_clip(P, cycle: list[int], out: list[tuple[int, int, int]]) -> None:
+    """Fallback for a face the sweep left non-monotone (degenerate input): ear clipping."""
+    poly = list(cycle)
+    guard = 0
+    while len(poly) > 3 and guard < 10 * len(cycle) * len(cycle):
+        guard += 1
+        n = len(poly)
+        for k in range(n):
+            a, b, c = poly[k - 1], poly[k], poly[(k + 1) % n]
+            o = _orient(P[a], P[b], P[c])
+            if o < 0:
+                continue
+            if o > 0 and any(
+                    _orient(P[a], P[b], P[x]) >= 0 and _orient(P[b], P[c], P[x]) >= 0
+                    and _orient(P[c], P[a], P[x]) >= 0
+                    for x in poly if x not in (a, b, c) and P[x] not in (P[a], P[b], P[c])):
+                continue
+            if o > 0:
+                out.append((a, b, c))
+            del poly[k]
+            break
+        else:
+            break
+    if len(poly) == 3 and _orient(P[poly[0]], P[poly[1]], P[poly[2]]) > 0:
+        out.append(tuple(poly))
+
+
+def triangulate(points, boundary: list[tuple[int, int]]) -> list[tuple[int, int, int]]:
+    """Triangles (counter-clockwise in (s, t)) covering exactly the region bounded by the
+    directed ``boundary`` edges (inside on their left)."""
+    if not boundary:
+        return []
+    P = [tuple(p) for p in points]
+    diagonals = _monotone_diagonals(P, boundary)
+    diagonals = [(a, b) for a, b in diagonals if a != b]
+    star = _Star(P, boundary + diagonals)
+    half = boundary + diagonals + [(b, a) for a, b in diagonals]
+    tris: list[tuple[int, int, int]] = []
+    for cycle in star.cycles(half):
+        if not _triangulate_monotone(P, cycle, tris):
+            _ear_clip(P, cycle, tris)
+    return tris
