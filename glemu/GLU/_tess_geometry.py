@@ -143,45 +143,58 @@ class Arrangement:
     def _on_segments(self, keys) -> dict[int, list[int]]:
         """Vertices lying on a segment's interior (T-junctions, collinear overlaps)."""
         P, S, A, B = self._arrays(keys)
-        D = B - A
         vids = np.unique(S)
-        rel = P[vids][None, :, :] - A[:, None, :]
-        cross = D[:, None, 0] * rel[:, :, 1] - D[:, None, 1] * rel[:, :, 0]
-        dot = D[:, None, 0] * rel[:, :, 0] + D[:, None, 1] * rel[:, :, 1]
-        length2 = (D * D).sum(axis=1)[:, None]
-        on = (cross == 0) & (dot > 0) & (dot < length2)
-        on &= (vids[None, :] != S[:, 0:1]) & (vids[None, :] != S[:, 1:2])
+        V = P[vids]
+        lo, hi = np.minimum(A, B), np.maximum(A, B)
+        order = np.argsort(V[:, 0], kind="stable")
+        vs = V[order, 0]
+        k, j = _ranges(np.searchsorted(vs, lo[:, 0], "left"),
+                       np.searchsorted(vs, hi[:, 0], "right"))
+        j = order[j]
+        D = (B - A)[k]
+        rel = V[j] - A[k]
+        cross = D[:, 0] * rel[:, 1] - D[:, 1] * rel[:, 0]
+        dot = D[:, 0] * rel[:, 0] + D[:, 1] * rel[:, 1]
+        on = (cross == 0) & (dot > 0) & (dot < (D * D).sum(axis=1))
+        on &= (vids[j] != S[k, 0]) & (vids[j] != S[k, 1])
         splits: dict[int, list[int]] = {}
-        for k, j in zip(*np.nonzero(on)):
-            splits.setdefault(int(k), []).append(int(vids[j]))
+        for kk, v in zip(k[on].tolist(), vids[j[on]].tolist()):
+            splits.setdefault(kk, []).append(v)
         return splits
 
     def _crossings(self, keys) -> dict[int, list[int]]:
         """Pairs of segments crossing at a point interior to both."""
         P, S, A, B = self._arrays(keys)
+        lo, hi = np.minimum(A, B), np.maximum(A, B)
+        # candidate pairs: overlapping boxes (sorted on s; nearly collinear pieces can pass
+        # the sign tests by rounding, so the boxes must overlap too)
+        order = np.argsort(lo[:, 0], kind="stable")
+        first = np.searchsorted(lo[order, 0], hi[order, 0], "right")
+        after = np.arange(1, len(order) + 1)
+        a, b = _ranges(after, np.maximum(first, after))
+        ii, jj = order[a], order[b]
+        keep = (lo[ii, 1] <= hi[jj, 1]) & (lo[jj, 1] <= hi[ii, 1])
+        # segments sharing an end meet there (rounding cannot make them cross)
+        keep &= ((S[ii, 0] != S[jj, 0]) & (S[ii, 0] != S[jj, 1])
+                 & (S[ii, 1] != S[jj, 0]) & (S[ii, 1] != S[jj, 1]))
+        ii, jj = ii[keep], jj[keep]
 
         def orient(p, q, r):
-            return ((q[..., 0] - p[..., 0]) * (r[..., 1] - p[..., 1])
-                    - (q[..., 1] - p[..., 1]) * (r[..., 0] - p[..., 0]))
+            return ((q[:, 0] - p[:, 0]) * (r[:, 1] - p[:, 1])
+                    - (q[:, 1] - p[:, 1]) * (r[:, 0] - p[:, 0]))
 
-        Ai, Bi, Aj, Bj = A[:, None], B[:, None], A[None, :], B[None, :]
-        o1, o2 = orient(Ai, Bi, Aj), orient(Ai, Bi, Bj)
-        o3, o4 = orient(Aj, Bj, Ai), orient(Aj, Bj, Bi)
-        # segments sharing an end meet there (rounding cannot make them cross)
-        shared = ((S[:, None, 0] == S[None, :, 0]) | (S[:, None, 0] == S[None, :, 1])
-                  | (S[:, None, 1] == S[None, :, 0]) | (S[:, None, 1] == S[None, :, 1]))
-        # and must overlap (nearly collinear pieces can pass the sign tests by rounding)
-        lo, hi = np.minimum(A, B), np.maximum(A, B)
-        boxes = ((lo[:, None] <= hi[None, :]) & (lo[None, :] <= hi[:, None])).all(axis=2)
-        ii, jj = np.nonzero(np.triu((o1 * o2 < 0) & (o3 * o4 < 0) & ~shared & boxes, 1))
+        o1, o2 = orient(A[ii], B[ii], A[jj]), orient(A[ii], B[ii], B[jj])
+        o3, o4 = orient(A[jj], B[jj], A[ii]), orient(A[jj], B[jj], B[ii])
+        hit = (o1 * o2 < 0) & (o3 * o4 < 0)
+        ii, jj, o1, o2, o3, o4 = ii[hit], jj[hit], o1[hit], o2[hit], o3[hit], o4[hit]
         splits: dict[int, list[int]] = {}
         if not len(ii):
             return splits
         canon: dict[tuple[float, float], int] = {}
         for v, p in enumerate(self.points):
             canon.setdefault(p, v)
-        u = o3[ii, jj] / (o3[ii, jj] - o4[ii, jj])  # where the crossing lies along i (0 .. 1)
-        t = o1[ii, jj] / (o1[ii, jj] - o2[ii, jj])  # and along j
+        u = o3 / (o3 - o4)  # where the crossing lies along i (0 .. 1)
+        t = o1 / (o1 - o2)  # and along j
         for i, j, ui, tj in zip(ii.tolist(), jj.tolist(), u.tolist(), t.tolist()):
             # a crossing at an end of one segment (rounding of an earlier round's split
             # point) makes that end a vertex on the other segment
@@ -248,6 +261,15 @@ class Arrangement:
         return v
 
 
+def _ranges(starts: np.ndarray, ends: np.ndarray):
+    """(k, j) for every k and every j in range(starts[k], ends[k])."""
+    counts = np.maximum(ends - starts, 0)
+    k = np.repeat(np.arange(len(starts)), counts)
+    offsets = np.cumsum(counts) - counts
+    j = np.arange(int(counts.sum())) - np.repeat(offsets, counts) + np.repeat(starts, counts)
+    return k, j
+
+
 def side_windings(points, edges: dict[tuple[int, int], int]):
     """The winding numbers on the left and right of each edge a -> b (a < b), by counting the
     signed crossings of a ray from the edge's midpoint (half-open in t, so rays through
@@ -258,11 +280,11 @@ def side_windings(points, edges: dict[tuple[int, int], int]):
     A, B = P[keys[:, 0]], P[keys[:, 1]]
     horizontal = A[:, 1] == B[:, 1]
     # rays along +s; for horizontal edges along +t (the plane turned by -90 degrees)
-    excluded = _crossings(A, B, w, (A + B) * 0.5)
+    excluded = _ray_crossings(A, B, w, (A + B) * 0.5)
     if horizontal.any():
         rot = np.array([[0.0, -1.0], [1.0, 0.0]])  # (s, t) -> (t, -s)
         Ar, Br = A @ rot, B @ rot
-        excluded_h = _crossings(Ar, Br, w, (Ar + Br) * 0.5)
+        excluded_h = _ray_crossings(Ar, Br, w, (Ar + Br) * 0.5)
         excluded = np.where(horizontal, excluded_h, excluded)
         A = np.where(horizontal[:, None], Ar, A)
         B = np.where(horizontal[:, None], Br, B)
@@ -273,7 +295,7 @@ def side_windings(points, edges: dict[tuple[int, int], int]):
     return keys, w, left, right
 
 
-def _crossings(A, B, w, M):
+def _ray_crossings(A, B, w, M):
     """For each point M[i], the signed count of edges j != i crossed by the ray M[i] + (x, 0),
     x > 0 (each edge counts +w going up, -w going down)."""
     up = B[:, 1] > A[:, 1]
