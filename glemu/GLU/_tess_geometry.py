@@ -123,17 +123,18 @@ class Arrangement:
                 pieces += [(chain[i], chain[i + 1], edges[(a, b)])
                            for i in range(len(chain) - 1) if chain[i] != chain[i + 1]]
             edges = self._merged(pieces)
-        return edges
+        # edges run as often both ways bound nothing (they still cut the others, as in
+        # libGLU: their crossings are vertices of the region's boundary)
+        return {k: w for k, w in edges.items() if w}
 
     @staticmethod
     def _merged(pieces) -> dict[tuple[int, int], int]:
-        """Edges keyed (a, b), a < b, with the net number of times the contours run a -> b
-        (edges run as often both ways bound nothing and are dropped)."""
+        """Edges keyed (a, b), a < b, with the net number of times the contours run a -> b."""
         edges: dict[tuple[int, int], int] = {}
         for a, b, w in pieces:
             key, w = ((a, b), w) if a < b else ((b, a), -w)
             edges[key] = edges.get(key, 0) + w
-        return {k: w for k, w in edges.items() if w}
+        return edges
 
     def _arrays(self, keys):
         P = np.asarray(self.points, dtype=np.float64)
