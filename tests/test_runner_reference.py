@@ -217,3 +217,15 @@ def test_glut_reports_what_freeglut_reports(xvfb, mode, capsys, tmp_path):
     theirs = proc.stdout.splitlines()
     assert len(ours) > 10
     assert ours == theirs
+
+
+@pytest.mark.parametrize("frames", [1, 5])
+def test_glu_tessellator_script_matches_freeglut(xvfb, frames):
+    """The Red Book's tess.c scenes through the GLU tessellator, in display lists and per
+    frame (boundary-only): libGLU's region, to the pixel (colours affine in position, so that
+    any triangulation of it draws them alike)."""
+    script = SCRIPTS / "tess_redbook.py"
+    expected = reference_frame(xvfb, script, frames)
+    actual = run_script(str(script), frames=frames)
+    assert (expected != expected[0, 0]).any(axis=2).sum() > 1000
+    assert differing(actual, expected) == 0
