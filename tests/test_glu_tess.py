@@ -357,6 +357,23 @@ def test_region_area_and_structure(diff, name, rule):
     assert not [e for e in ours if e[0] == "error"]
 
 
+@pytest.mark.parametrize("contours", [
+    [[(0, 0), (2, 2), (2, 0), (0, 2)]], [[(0, 0), (2, 2), (0, 2), (2, 0)]],
+    [[(0, 2), (2, 0), (2, 2), (0, 0)]],
+    [[(10, 60), (10, 40), (50, 40), (10, 30), (20, 50), (40, 50), (60, 40)]],
+    [[(0, 0), (4, 4), (4, 0)], [(0, 4), (4, 4), (0, 0), (2, 0)]]])
+def test_computed_normal_of_zero_area_contours(diff, contours):
+    """Where the contours' signed area is 0 the computed normal's sign is libGLU's rule
+    alone (extreme vertices and largest triangle, ties to the first in libGLU's vertex order:
+    each contour from its second vertex): GLU_TESS_WINDING_POSITIVE picks the same lobes."""
+    diff.mesa.make_current()
+    real = run_log(pyopengl_glu(), contours, "GLU_TESS_WINDING_POSITIVE")
+    ours = run_log(EGLU, contours, "GLU_TESS_WINDING_POSITIVE")
+    real_area = sum(signed_area(t) for t in triangles(real))
+    assert real_area != 0
+    assert sum(signed_area(t) for t in triangles(ours)) == pytest.approx(real_area, abs=1e-6)
+
+
 def test_combine_arguments(diff):
     """Each crossing of the star: coordinates, four vertex data and weights (summing to 1)
     that reproduce the point from the data's positions; the returned data is the vertex."""

@@ -253,7 +253,9 @@ class GLUtesselator:
         norm = np.asarray(self.normal, dtype=np.float64)
         computed = not norm.any()
         if computed:
-            norm = _computed_normal(C[[v for c in contours for v in c]])
+            # in libGLU's mesh order: each contour from its second vertex, its first last
+            # (the order decides ties, and the sign where the contours' area is 0)
+            norm = _computed_normal(C[[v for c in contours for v in c[1:] + c[:1]]])
         i = int(np.argmax(np.abs(norm)))  # ties go to the lower axis, as LongAxis's
         s = C[:, (i + 1) % 3]
         t = C[:, (i + 2) % 3] * (1.0 if norm[i] > 0 else -1.0)
