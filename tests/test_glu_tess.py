@@ -142,6 +142,32 @@ def test_winding_rule_frames(diff, name, rule):
     cmp.assert_close(0, min_drawn=0)
 
 
+def random_polygon(seed):
+    """1 to 3 random contours of 3 to 9 vertices: on a coarse grid (vertices on edges,
+    collinear overlaps, shared vertices) or anywhere; a winding rule; filled or boundary."""
+    rng = np.random.default_rng(seed)
+    grid = seed % 2 == 0
+    contours = []
+    for _ in range(int(rng.integers(1, 4))):
+        n = int(rng.integers(3, 10))
+        pts = rng.integers(1, 9, (n, 2)) * 50.0 if grid else rng.uniform(20.0, 430.0, (n, 2))
+        contours.append([tuple(p) for p in pts.tolist()])
+    return contours, RULES[seed % 5], seed % 3 == 0
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_random_polygon_frames(diff, seed):
+    """Random self-intersecting contours, degenerate ones included, by every rule."""
+    contours, rule, boundary = random_polygon(seed)
+
+    def scene(gl, glu):
+        ortho(gl)
+        gl.glColor3f(0.3, 0.8, 0.5)
+        tessellate(gl, glu, contours, rule=rule, boundary=boundary)
+
+    diff.compare(scene).assert_close(0, min_drawn=0)
+
+
 @pytest.mark.parametrize("rule", ["GLU_TESS_WINDING_ODD", "GLU_TESS_WINDING_NONZERO",
                                   "GLU_TESS_WINDING_ABS_GEQ_TWO"])
 @pytest.mark.parametrize("name", ["spiral", "quads_tri", "rects_reversed", "star"])
