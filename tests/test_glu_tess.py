@@ -613,3 +613,31 @@ def test_removing_a_callback(diff):
     EGLU.gluTessEndContour(tess)
     EGLU.gluTessEndPolygon(tess)
     assert seen == []
+
+
+# -- the geometry alone ----------------------------------------------------------------------
+def test_winding_rules_table():
+    """GLU 1.3, section 5.4: which winding numbers each rule calls inside."""
+    from glemu.GLU import _tess_region as TR
+
+    w = np.arange(-3, 4)
+    table = {TR.WINDING_ODD: [1, 0, 1, 0, 1, 0, 1], TR.WINDING_NONZERO: [1, 1, 1, 0, 1, 1, 1],
+             TR.WINDING_POSITIVE: [0, 0, 0, 0, 1, 1, 1], TR.WINDING_NEGATIVE: [1, 1, 1, 0, 0, 0, 0],
+             TR.WINDING_ABS_GEQ_TWO: [1, 1, 0, 0, 0, 1, 1]}
+    for rule, want in table.items():
+        assert TR.inside(w, rule).astype(int).tolist() == want
+
+
+def test_non_monotone_face_falls_back_to_ear_clipping():
+    """A face that is not monotone in the sweep order (which the sweep never leaves, but
+    degenerate rounding might) is refused by the stack walk and ear-clipped instead."""
+    from glemu.GLU import _tess_triangulate as TT
+
+    comb = [(0.0, 0.0), (4.0, 0.0), (4.0, 3.0), (3.0, 1.0), (2.0, 3.0), (1.0, 1.0), (0.0, 3.0)]
+    P = [(t, -s) for s, t in comb]  # turned: the teeth point along s
+    out = []
+    assert not TT._triangulate_monotone(P, list(range(len(P))), out)
+    TT._ear_clip(P, list(range(len(P))), out)
+    area = sum(0.5 * TT._orient(P[a], P[b], P[c]) for a, b, c in out)
+    assert len(out) == len(P) - 2 and all(TT._orient(P[a], P[b], P[c]) > 0 for a, b, c in out)
+    assert area == pytest.approx(8.0)

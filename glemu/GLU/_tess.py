@@ -22,11 +22,11 @@ What libGLU (Mesa's, which tests reach through PyOpenGL) does, and glemu with it
   fan from its first vertex is emitted as that fan (GL_TRIANGLE_FAN, GL_TRIANGLES for 3
   vertices, GL_LINE_LOOP in boundary-only mode) - libGLU's fast path, so smooth-shaded
   convex polygons interpolate exactly as with libGLU;
-* anything else goes through the arrangement and winding rule of
-  :mod:`glemu.GLU._tess_geometry`: GL_TRIANGLES (with edge flags when an edge-flag callback
-  is set: TRUE before a vertex whose edge to the next one is on the region's boundary), or in
-  boundary-only mode one GL_LINE_LOOP per boundary contour, the inside on its left (outer
-  contours counter-clockwise about the normal, holes clockwise);
+* anything else goes through the arrangement and winding rule of :mod:`._tess_region` and
+  the triangulation of :mod:`._tess_triangulate`: GL_TRIANGLES (with edge flags when an
+  edge-flag callback is set: TRUE before a vertex whose edge to the next one is on the
+  region's boundary), or in boundary-only mode one GL_LINE_LOOP per boundary contour, the
+  inside on its left (outer contours counter-clockwise about the normal, holes clockwise);
 * crossing edges meet at a new vertex from the combine callback (its coordinates, the four
   end vertices' data and their weights); without one, GLU_TESS_NEED_COMBINE_CALLBACK is
   reported and the polygon draws nothing.  Coincident vertices are merged, the combine
@@ -44,7 +44,8 @@ from typing import Any, Callable
 import numpy as np
 
 from glemu.error import GLUError
-from glemu.GLU import _tess_geometry as TG
+from glemu.GLU import _tess_region as TR
+from glemu.GLU import _tess_triangulate as TT
 
 __all__ = ["GLUtesselator", "GLUtesselatorObj", "GLUtriangulatorObj", "gluBeginPolygon",
            "gluDeleteTess", "gluEndPolygon", "gluGetTessProperty", "gluNewTess",
@@ -65,8 +66,8 @@ MISSING_BEGIN_POLYGON, MISSING_BEGIN_CONTOUR = 100151, 100152
 MISSING_END_POLYGON, MISSING_END_CONTOUR = 100153, 100154
 COORD_TOO_LARGE, NEED_COMBINE_CALLBACK = 100155, 100156
 INVALID_ENUM, INVALID_VALUE = 100900, 100901
-_RULES = (TG.WINDING_ODD, TG.WINDING_NONZERO, TG.WINDING_POSITIVE, TG.WINDING_NEGATIVE,
-          TG.WINDING_ABS_GEQ_TWO)
+_RULES = (TR.WINDING_ODD, TR.WINDING_NONZERO, TR.WINDING_POSITIVE, TR.WINDING_NEGATIVE,
+          TR.WINDING_ABS_GEQ_TWO)
 
 #: GLU_TESS_MAX_COORD: larger coordinates are clamped (and GLU_TESS_COORD_TOO_LARGE reported).
 MAX_COORD = 1.0e150
@@ -82,7 +83,7 @@ class GLUtesselator:
 
     def __init__(self) -> None:
         self.callbacks: dict[int, Callable[..., Any]] = {}
-        self.winding_rule = TG.WINDING_ODD
+        self.winding_rule = TR.WINDING_ODD
         self.boundary_only = False
         self.tolerance = 0.0
         self.normal = (0.0, 0.0, 0.0)
@@ -238,8 +239,8 @@ class GLUtesselator:
         if sign == 0:
             return True
         rule = self.winding_rule
-        if (rule == TG.WINDING_ABS_GEQ_TWO or (rule == TG.WINDING_POSITIVE and sign < 0)
-                or (rule == TG.WINDING_NEGATIVE and sign > 0)):
+        if (rule == TR.WINDING_ABS_GEQ_TWO or (rule == TR.WINDING_POSITIVE and sign < 0)
+                or (rule == TR.WINDING_NEGATIVE and sign > 0)):
             return True
         order = contour if sign > 0 else [contour[0], *reversed(contour[1:])]
         mode = (GL_LINE_LOOP if self.boundary_only
@@ -293,17 +294,17 @@ class GLUtesselator:
                 failed.append(True)
             self.data.append(result)
 
-        arrangement = TG.Arrangement(points, contours, merge, new_vertex)
+        arrangement = TR.Arrangement(points, contours, merge, new_vertex)
         if failed:
             return
-        boundary = TG.region(arrangement.points, arrangement.edges, self.winding_rule)
+        boundary = TR.region(arrangement.points, arrangement.edges, self.winding_rule)
         if not self._renders():
             return
         if self.boundary_only:
-            for loop in TG.boundary_loops(arrangement.points, boundary):
+            for loop in TT.boundary_loops(arrangement.points, boundary):
                 self._emit(GL_LINE_LOOP, loop)
             return
-        triangles = TG.triangulate(arrangement.points, boundary)
+        triangles = TT.triangulate(arrangement.points, boundary)
         if not triangles:
             return
         vertices = [v for tri in triangles for v in tri]
