@@ -302,7 +302,10 @@ def run_log(glu, contours, rule="GLU_TESS_WINDING_ODD", boundary=False, edge_fla
         glu.gluTessCallback(tess, glu.GLU_TESS_VERTEX, lambda v: log.append(("v", tuple(v))))
         glu.gluTessCallback(tess, glu.GLU_TESS_END, lambda: log.append(("end",)))
         glu.gluTessCallback(tess, glu.GLU_TESS_ERROR, lambda e: log.append(("error", int(e))))
-    if edge_flags:
+    if edge_flags and data_callbacks:
+        glu.gluTessCallback(tess, glu.GLU_TESS_EDGE_FLAG_DATA,
+                            lambda f, d: log.append(("edge", int(f), d)))
+    elif edge_flags:
         glu.gluTessCallback(tess, glu.GLU_TESS_EDGE_FLAG,
                             lambda f: log.append(("edge", int(f))))
     if combine:
@@ -437,17 +440,44 @@ def test_single_contour_fan_is_libglus(diff):
 
 def test_polygon_data_callbacks(diff):
     """The _DATA callbacks get gluTessBeginPolygon's data (PyOpenGL passes the object
-    itself; its vertex wrapper leaves it out when it is None)."""
+    itself, None included; its vertex wrapper leaves out the NULL of a polygon libGLU begins
+    itself, by gluBeginPolygon or for a missing gluTessBeginPolygon)."""
     diff.mesa.make_current()
     PGLU = pyopengl_glu()
     token = ("poly", 7)
     for data in (token, None):
-        for contours in ([RECT], [STAR]):
-            real = run_log(PGLU, contours, polygon_data=data, data_callbacks=True)
-            ours = run_log(EGLU, contours, polygon_data=data, data_callbacks=True)
-            assert [e for e in ours if e[0] != "v" and e[0] != "combine"] == \
-                   [e for e in real if e[0] != "v" and e[0] != "combine"]
-            assert {e[-1] for e in ours if e[0] in ("begin", "end", "combine")} == {data}
+        for contours, flags in (([RECT], False), ([STAR], False), ([RECT, HOLE], True)):
+            real = run_log(PGLU, contours, polygon_data=data, data_callbacks=True,
+                           edge_flags=flags)
+            ours = run_log(EGLU, contours, polygon_data=data, data_callbacks=True,
+                           edge_flags=flags)
+            assert [e for e in ours if e[0] in ("begin", "end", "error")] == \
+                   [e for e in real if e[0] in ("begin", "end", "error")]
+            assert {e[-1] for e in ours if e[0] in ("begin", "end", "combine", "edge")} == \
+                   {e[-1] for e in real if e[0] in ("begin", "end", "combine", "edge")} == {data}
+            assert {e[-1] for e in ours if e[0] == "v"} == {e[-1] for e in real if e[0] == "v"}
+
+    def implicit(glu, glu10):
+        log = []
+        tess = glu.gluNewTess()
+        glu.gluTessCallback(tess, glu.GLU_TESS_VERTEX_DATA,
+                            lambda v, d="left out": log.append((v, d)))
+        glu.gluTessCallback(tess, glu.GLU_TESS_BEGIN_DATA, lambda m, d: log.append((m, d)))
+        glu.gluTessCallback(tess, glu.GLU_TESS_ERROR_DATA, lambda e, d: log.append((e, d)))
+        if glu10:
+            glu.gluBeginPolygon(tess)
+        for v in V:
+            glu.gluTessVertex(tess, v, v)
+        if glu10:
+            glu.gluEndPolygon(tess)
+        else:
+            glu.gluTessEndPolygon(tess)
+        glu.gluDeleteTess(tess)
+        return log
+
+    for glu10 in (True, False):
+        assert implicit(EGLU, glu10) == implicit(PGLU, glu10)
+    assert implicit(EGLU, True)[-1] == ((0.0, 1.0, 0.0), "left out")
 
 
 def test_need_combine_callback(diff):

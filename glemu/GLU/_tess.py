@@ -75,6 +75,9 @@ MAX_COORD = 1.0e150
 _MAX_CACHE = 100
 
 _DORMANT, _IN_POLYGON, _IN_CONTOUR = 0, 1, 2
+#: the polygon data of a polygon begun by libGLU itself (C's NULL, not Python's None, which
+#: PyOpenGL passes to libGLU as a handle like any other object)
+_NULL = object()
 
 
 class GLUtesselator:
@@ -88,7 +91,7 @@ class GLUtesselator:
         self.tolerance = 0.0
         self.normal = (0.0, 0.0, 0.0)
         self.state = _DORMANT
-        self.polygon_data: Any = None
+        self.polygon_data: Any = _NULL
         self.deleted = False
         self._reset()
 
@@ -105,8 +108,12 @@ class GLUtesselator:
         """libGLU calls the _DATA callback when one is set, else the plain one."""
         f = self.callbacks.get(with_data)
         if f is not None:
-            return lambda *args: f(*args, self.polygon_data)
+            return lambda *args: f(*args, self._data())
         return self.callbacks.get(plain)
+
+    def _data(self):
+        """The polygon data as PyOpenGL's wrappers pass it (C's NULL as None)."""
+        return None if self.polygon_data is _NULL else self.polygon_data
 
     def error(self, code: int) -> None:
         f = self._pick(TESS_ERROR, TESS_ERROR_DATA)
@@ -116,8 +123,9 @@ class GLUtesselator:
     def _vertex_callback(self):
         f = self.callbacks.get(TESS_VERTEX_DATA)
         if f is not None:
-            # PyOpenGL's vertex wrapper drops the polygon data when it is None
-            if self.polygon_data is None:
+            # PyOpenGL's vertex wrapper leaves a NULL polygon data out (that of a polygon
+            # libGLU began itself: gluBeginPolygon, or a missing gluTessBeginPolygon)
+            if self.polygon_data is _NULL:
                 return f
             return lambda v: f(v, self.polygon_data)
         return self.callbacks.get(TESS_VERTEX)
@@ -127,7 +135,7 @@ class GLUtesselator:
         f = self.callbacks.get(TESS_COMBINE_DATA)
         args: tuple = ()
         if f is not None:
-            args = (self.polygon_data,)
+            args = (self._data(),)
         else:
             f = self.callbacks.get(TESS_COMBINE)
         if f is None:
@@ -141,7 +149,7 @@ class GLUtesselator:
             if self.state < state:
                 if self.state == _DORMANT:
                     self.error(MISSING_BEGIN_POLYGON)
-                    self.begin_polygon(None)
+                    self.begin_polygon(_NULL)
                 else:
                     self.error(MISSING_BEGIN_CONTOUR)
                     self.begin_contour()
@@ -192,7 +200,7 @@ class GLUtesselator:
             self._render_mesh(contours)
         finally:
             self._reset()
-            self.polygon_data = None
+            self.polygon_data = _NULL
 
     # -- output ---------------------------------------------------------------------------
     def _renders(self) -> bool:
@@ -473,7 +481,7 @@ def gluBeginPolygon(tess) -> None:
     """GLU 1.0 (GLU 1.3, section 5.7): gluTessBeginPolygon(tess, None) and
     gluTessBeginContour."""
     t = _live(tess)
-    t.begin_polygon(None)
+    t.begin_polygon(_NULL)
     t.begin_contour()
 
 
