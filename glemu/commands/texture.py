@@ -16,6 +16,7 @@ import numpy as np
 from glemu import _enums as E
 from glemu.commands import pixels as PX
 from glemu.commands.errors import check_enum, invalid_enum, invalid_operation, invalid_value
+from glemu.commands.params import padded
 from glemu.error import NotEmulatedError
 from glemu.state import next_serial
 from glemu.state.texture import TextureImage, TextureObject, object_key
@@ -200,14 +201,20 @@ def to_texels(rgba: np.ndarray, base: int) -> np.ndarray:
     return out
 
 
-def _check_level_size(level: int, width: int, height: int, border: int) -> None:
+def _level_limit(level: int, width: int, height: int, border: int) -> int:
+    """The argument errors of an image specification (GL_INVALID_VALUE), the same for proxy
+    targets; returns the largest width / height the level takes."""
     if level < 0 or level >= MAX_LEVELS:
         raise invalid_value(f"texture level {level}")
     if width < 0 or height < 0:
         raise invalid_value("negative texture width or height")
     if border not in (0, 1):
         raise invalid_value(f"texture border {border}")
-    limit = (MAX_TEXTURE_SIZE >> level) + 2 * border
+    return (MAX_TEXTURE_SIZE >> level) + 2 * border
+
+
+def _check_level_size(level: int, width: int, height: int, border: int) -> None:
+    limit = _level_limit(level, width, height, border)
     if width > limit or height > limit:
         raise invalid_value(f"a {width}x{height} image is too large for level {level}")
     if border:
@@ -227,13 +234,35 @@ def _check_image_format(fmt: int, gltype: int, base: int, what: str) -> None:
     PX.check_format_type(fmt, gltype, what)
 
 
+GL_PROXY_TEXTURE_1D = int(E.GL_PROXY_TEXTURE_1D)
+#: RGBA8 storage glemu will allocate for one level at most (llvmpipe's own limit: a larger
+#: proxy image is reported unsupported there too).
+MAX_LEVEL_BYTES = 1 << 30
+
+
+def proxy_image(ctx, target, level, internal, width, height, border, fmt, gltype,
+                what: str) -> None:
+    """glTexImage{1,2}D with GL_PROXY_TEXTURE_{1,2}D (section 3.8.11): the arguments are checked
+    as for the real target (the same errors), but no image is made - only the proxy level's
+    state is set: that of the image where glemu could create it, all zero where it could not
+    (too large for its level or for memory), which is not an error."""
+    level, width, height, border = int(level), int(width), int(height), int(border)
+    base = internal_base(internal)
+    _check_image_format(fmt, gltype, base, what)
+    limit = _level_limit(level, width, height, border)
+    fits = width <= limit and height <= limit and width * height * 4 <= MAX_LEVEL_BYTES
+    ctx.state.proxy_levels[(int(target), level)] = (
+        TextureImage(width, height, int(internal), base, None, border) if fits else None)
+
+
 def tex_image_2d(ctx, target, level, internal, width, height, border, fmt, gltype,
                  image) -> None:
     """glTexImage2D: ``image`` is the unpacked client image (or None: undefined texels, zero
     here)."""
     t = int(target)
     if t == GL_PROXY_TEXTURE_2D:
-        raise NotEmulatedError("glTexImage2D(GL_PROXY_TEXTURE_2D)")
+        return proxy_image(ctx, t, level, internal, width, height, border, fmt, gltype,
+                           "glTexImage2D")
     if t not in (GL_TEXTURE_2D, GL_TEXTURE_1D) and t not in _OTHER_TARGETS \
             and not _is_cube_face(t):
         raise invalid_enum(f"glTexImage2D target 0x{t:X}")
@@ -248,8 +277,9 @@ def tex_image_2d(ctx, target, level, internal, width, height, border, fmt, gltyp
 def tex_image_1d(ctx, target, level, internal, width, border, fmt, gltype, image) -> None:
     """glTexImage1D (section 3.8.1): a one-row image; ``image`` as for glTexImage2D."""
     t = int(target)
-    if t == int(E.GL_PROXY_TEXTURE_1D):
-        raise NotEmulatedError("glTexImage1D(GL_PROXY_TEXTURE_1D)")
+    if t == GL_PROXY_TEXTURE_1D:
+        return proxy_image(ctx, t, level, internal, width, 1, border, fmt, gltype,
+                           "glTexImage1D")
     if t != GL_TEXTURE_1D:
         raise invalid_enum(f"glTexImage1D target 0x{t:X}")
     _store_image(ctx, t, level, internal, width, 1, border, fmt, gltype, image, "glTexImage1D")
@@ -455,9 +485,9 @@ def tex_parameter(ctx, target, pname, values, vector: bool, integer: bool) -> No
         if not vector:
             raise invalid_enum("glTexParameter scalar form with GL_TEXTURE_BORDER_COLOR")
         if integer:
-            cols = [(2.0 * float(v) + 1.0) / 4294967295.0 for v in values[:4]]
+            cols = [(2.0 * float(v) + 1.0) / 4294967295.0 for v in padded(values, 4)]
         else:
-            cols = [float(v) for v in values[:4]]
+            cols = [float(v) for v in padded(values, 4)]
         tex.border_color = tuple(min(max(float(np.float32(c)), 0.0), 1.0) for c in cols)
     elif name == "GL_TEXTURE_MIN_FILTER":
         tex.min_filter = check_enum(int(v0), _MIN_FILTERS, "minification filter")
@@ -532,9 +562,8 @@ _SIZES = {  # base -> component sizes that are 8
 
 def get_tex_level_parameter(ctx, target, level, pname) -> tuple:
     t = int(target)
-    if t not in _TARGETS:
-        if t in (GL_PROXY_TEXTURE_2D, int(E.GL_PROXY_TEXTURE_1D)):
-            raise NotEmulatedError("proxy textures")
+    proxy = t in (GL_PROXY_TEXTURE_2D, GL_PROXY_TEXTURE_1D)
+    if t not in _TARGETS and not proxy:
         raise invalid_enum(f"texture target 0x{t:X}")
     level = int(level)
     if level < 0 or level >= MAX_LEVELS:
@@ -542,9 +571,18 @@ def get_tex_level_parameter(ctx, target, level, pname) -> tuple:
     name = _LEVEL_P.get(int(pname))
     if name is None:
         raise invalid_enum(f"texture level parameter 0x{int(pname):X}")
-    img = bound(ctx, t).levels.get(level)
+    failed = False
+    if proxy:
+        failed = ctx.state.proxy_levels.get((t, level), False) is None
+        img = ctx.state.proxy_levels.get((t, level))
+    else:
+        img = bound(ctx, t).levels.get(level)
     if name == "GL_TEXTURE_INTERNAL_FORMAT":
-        return (img.internal_format if img is not None else 1,)
+        # A level without an image: Table 6.18's initial value, 1.  A proxy level whose image
+        # was unsupported: the specification zeroes its sizes only; GL_RGBA, as Mesa clears it.
+        if img is None:
+            return (int(E.GL_RGBA) if failed else 1,)
+        return (img.internal_format,)
     if img is None:
         return (0,)
     if name == "GL_TEXTURE_WIDTH":
@@ -581,7 +619,7 @@ def tex_env(ctx, target, pname, values, vector: bool, integer: bool) -> None:
             raise NotEmulatedError("glTexEnv(GL_TEXTURE_ENV_MODE, GL_COMBINE)")
         unit.env_mode = check_enum(m, _ENV_MODES, "texture environment mode")
     elif p == int(E.GL_TEXTURE_ENV_COLOR):
-        vals = list(values[:4]) if vector else [values[0], 0, 0, 0]
+        vals = list(padded(values, 4)) if vector else [values[0], 0, 0, 0]
         if integer and vector:
             cols = [(2.0 * float(v) + 1.0) / 4294967295.0 for v in vals]
         else:
