@@ -191,9 +191,8 @@ class GLUtesselator:
         self.state = _DORMANT
         try:
             contours = [c for c in self.contours if c]
-            flags = self.callbacks.get(TESS_EDGE_FLAG) or self.callbacks.get(
-                TESS_EDGE_FLAG_DATA)
-            if (len(contours) <= 1 and flags is None
+            edge_flags = TESS_EDGE_FLAG in self.callbacks or TESS_EDGE_FLAG_DATA in self.callbacks
+            if (len(contours) <= 1 and not edge_flags
                     and (not contours or len(contours[0]) <= _MAX_CACHE)):
                 if self._render_fan(contours[0] if contours else []):
                     return
@@ -318,9 +317,10 @@ class GLUtesselator:
         vertices = [v for tri in triangles for v in tri]
         flags = None
         if TESS_EDGE_FLAG in self.callbacks or TESS_EDGE_FLAG_DATA in self.callbacks:
+            # before each vertex: whether its edge to the triangle's next vertex is boundary
             on_boundary = set(boundary)
-            flags = [(a, b) in on_boundary for a, b, c in triangles
-                     for a, b in ((a, b), (b, c), (c, a))]
+            flags = [(tri[k], tri[(k + 1) % 3]) in on_boundary
+                     for tri in triangles for k in range(3)]
         self._emit(GL_TRIANGLES, vertices, flags)
 
 
