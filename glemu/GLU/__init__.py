@@ -1,7 +1,9 @@
 """glemu.GLU: the OpenGL Utility library, with PyOpenGL's names (``from OpenGL.GLU import *``).
 
-Matrix helpers, project/unproject, quadrics (geometry identical to libGLU's), mipmaps.
+Matrix helpers, project/unproject, quadrics (geometry identical to libGLU's), mipmaps, NURBS
+curves and surfaces (drawn through the GL evaluators with libGLU's calls).
 """
 from glemu._submodules import star_import
 
-star_import(globals(), "glemu.GLU", ("_constants", "_matrix", "_quadrics", "_errors", "_mipmap"))
+star_import(globals(), "glemu.GLU", ("_constants", "_matrix", "_quadrics", "_errors", "_mipmap",
+                                      "_nurbs"))

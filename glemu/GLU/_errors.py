@@ -121,18 +121,12 @@ _NOT_EMULATED = (
     "gluTessVertex", "gluTessEndContour", "gluTessEndPolygon", "gluTessCallback",
     "gluTessProperty", "gluGetTessProperty", "gluTessNormal", "gluBeginPolygon",
     "gluNextContour", "gluEndPolygon",
-    # NURBS (GLU 1.3, section 7)
-    "gluNewNurbsRenderer", "gluDeleteNurbsRenderer", "gluBeginCurve", "gluEndCurve",
-    "gluBeginSurface", "gluEndSurface", "gluBeginTrim", "gluEndTrim", "gluNurbsCurve",
-    "gluNurbsSurface", "gluPwlCurve", "gluNurbsCallback", "gluNurbsCallbackData",
-    "gluNurbsCallbackDataEXT", "gluNurbsProperty", "gluGetNurbsProperty",
-    "gluLoadSamplingMatrices",
 )
 
 
 def _not_emulated(name: str):
     def fn(*args, **kwargs):
-        raise NotEmulatedError(name, "the GLU tessellator and NURBS are not emulated")
+        raise NotEmulatedError(name, "the GLU tessellator is not emulated")
 
     fn.__name__ = fn.__qualname__ = name
     fn.__doc__ = f"{name} is not emulated by glemu; calling it raises NotEmulatedError."
