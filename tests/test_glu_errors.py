@@ -67,7 +67,7 @@ def test_tokens_match_pyopengl():
 
 
 @pytest.mark.parametrize("name", ["gluNewTess", "gluTessCallback", "gluBeginPolygon",
-                                  "gluNewNurbsRenderer", "gluNurbsSurface"])
+                                  "gluBeginTrim", "gluPwlCurve"])
 def test_not_emulated(name):
     with pytest.raises(NotEmulatedError) as e:
         getattr(EGLU, name)()

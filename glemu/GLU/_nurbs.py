@@ -27,7 +27,9 @@ from typing import Callable
 import numpy as np
 
 import glemu.GL as GL
+from glemu.commands import evaluators as EV
 from glemu.error import GLUError, NotEmulatedError
+from glemu.GL._immediate import _ctx
 from glemu.GLU import _nurbs_bezier as BZ
 from glemu.GLU import _nurbs_sampling as SM
 from glemu.GLU import _nurbs_tess as TS
@@ -123,6 +125,7 @@ class GLUnurbs:
         self.deleted = False
         self.kind: str | None = None  # "curve" / "surface" while one is being defined
         self.pieces: list = []
+        self.curve_error = False  # the curve being defined had an error (GLU_NURBS_ERROR9)
 
     def error(self, code: int) -> None:
         """Post a GLU error (GLU_INVALID_ENUM ...) to the GLU_NURBS_ERROR callback."""
@@ -266,7 +269,7 @@ def _autoload(n: GLUnurbs) -> None:
 def gluNurbsCallback(nurb, which, CallBackFunc):
     """GLU 1.3, section 7.7: GLU_NURBS_ERROR (``function(error_code)``) and the
     GLU_NURBS_TESSELLATOR callbacks (kept, but that mode is not emulated).  ``None`` removes a
-    callback; another ``which`` is GLU_INVALID_ENUM."""
+    callback; another ``which`` raises ValueError, as PyOpenGL does before libGLU sees it."""
     n = _live(nurb)
     w = int(which)
     if CallBackFunc is not None and not callable(CallBackFunc):
@@ -279,7 +282,7 @@ def gluNurbsCallback(nurb, which, CallBackFunc):
         else:
             n.callbacks[w] = CallBackFunc
     else:
-        n.error(GLU_INVALID_ENUM)
+        raise ValueError(f"Don't have a registered callback type for {which!r}")
     return CallBackFunc
 
 
@@ -296,8 +299,9 @@ def _knots(knots) -> np.ndarray:
     return np.ascontiguousarray(np.asarray(knots, dtype=np.float32).reshape(-1))
 
 
-def _check_pyopengl(order: int, knots: np.ndarray, name: str) -> None:
-    """PyOpenGL's own checks before it calls libGLU (OpenGL.GLU.glunurbs)."""
+def _check_pyopengl(order: int, knots: np.ndarray, name: str, knots_name: str) -> None:
+    """PyOpenGL's own checks before it calls libGLU (OpenGL.GLU.glunurbs), messages and
+    quirks included: its "decreasing knot" test compares every knot with the first one only."""
     if order < 1:
         raise GLUError(f"{name} should be 1 or more, is {order}")
     if order > BZ.MAX_ORDER:
@@ -305,25 +309,61 @@ def _check_pyopengl(order: int, knots: np.ndarray, name: str) -> None:
     if len(knots) < 2 * order:
         raise GLUError(f"Knotcount must be at least 2x {name} is {len(knots)} should be at "
                        f"least {2 * order}")
-    for a, b in zip(knots[:-1], knots[1:]):
-        if b < a:
-            raise GLUError(f"{name} has decreasing knot {b} after {a}")
+    for b in knots[1:]:
+        if b < knots[0]:
+            raise GLUError(f"{knots_name} has decreasing knot {b} after {knots[0]}")
+
+
+def _begin(n: GLUnurbs, kind: str, name: str) -> None:
+    if n.kind == kind:
+        # libGLU: GLU_NURBS_ERROR6 / 27, the definition under way goes on
+        n.nurbs_error(6 if kind == "curve" else 27)
+        n.curve_error = n.curve_error or kind == "curve"
+        return
+    if n.kind is not None:
+        if n.kind == "surface" and kind == "curve":
+            return  # libGLU ignores a gluBeginCurve inside a surface
+        raise NotEmulatedError(name, "a NURBS surface inside a curve definition")
+    n.kind, n.pieces, n.curve_error = kind, [], False
 
 
 def gluBeginCurve(nurb) -> None:
     """GLU 1.3, section 7.2: start a NURBS curve (one gluNurbsCurve per map type)."""
-    n = _live(nurb)
-    if n.kind is not None:
-        return n.nurbs_error(6 if n.kind == "curve" else 27)
-    n.kind, n.pieces = "curve", []
+    _begin(_live(nurb), "curve", "gluBeginCurve")
 
 
 def gluBeginSurface(nurb) -> None:
     """GLU 1.3, section 7.3: start a NURBS surface (one gluNurbsSurface per map type)."""
-    n = _live(nurb)
-    if n.kind is not None:
-        return n.nurbs_error(27 if n.kind == "surface" else 6)
-    n.kind, n.pieces = "surface", []
+    _begin(_live(nurb), "surface", "gluBeginSurface")
+
+
+def _add(n: GLUnurbs, kind: str, name: str, t: int, table: dict, knot_sets, piece,
+         end) -> None:
+    """Add one map to the curve / surface being defined, as libGLU does: outside
+    gluBegin/End the map is a whole curve / surface of its own, drawn at once; an unknown map
+    type is GLU_NURBS_ERROR35 and a bad knot vector its GLU_NURBS_ERRORn, the map being left
+    out (a curve reports GLU_NURBS_ERROR9 at its end as well)."""
+    implicit = n.kind is None
+    if implicit:
+        _begin(n, kind, name)
+    elif n.kind != kind:
+        raise NotEmulatedError(name, "a NURBS surface inside a curve definition")
+    if t not in table:
+        n.nurbs_error(35)
+    else:
+        try:
+            for k, order in knot_sets:
+                BZ.check_knots(k, order)
+        except BZ.KnotError as exc:
+            n.nurbs_error(exc.code)
+            n.curve_error = True
+        else:
+            if any(p[0] == t or (p[0] in _VERTEX1 + _VERTEX2 and t in _VERTEX1 + _VERTEX2)
+                   for p in n.pieces):
+                raise NotEmulatedError(name, "two maps of one kind in one NURBS")
+            n.pieces.append(piece)
+    if implicit:
+        end(n)
 
 
 def gluNurbsCurve(nurb, knots, control, type) -> None:
@@ -335,23 +375,16 @@ def gluNurbsCurve(nurb, knots, control, type) -> None:
     if ctl.ndim != 2:
         raise GLUError("Need a 2-dimensional control array")
     order = len(k) - ctl.shape[0]
-    _check_pyopengl(order, k, "order of NURBS curve")
+    _check_pyopengl(order, k, "order of NURBS curve", "knots of NURBS curve")
     t = int(type)
     if t in (GLU_MAP1_TRIM_2, GLU_MAP1_TRIM_3):
         raise NotEmulatedError("gluNurbsCurve", "trimming curves (GLU_MAP1_TRIM_2/3) are "
                                                 "not emulated")
-    if n.kind != "curve":
-        return n.nurbs_error(7 if n.kind is None else 8)
-    if t not in _MAP1:
-        return n.error(GLU_INVALID_ENUM)
-    dim, rational = _MAP1[t]
+    dim = _MAP1.get(t, (1, False))[0]
     if ctl.shape[1] < dim:
-        return n.error(GLU_INVALID_VALUE)
-    try:
-        BZ.check_knots(k, order)
-    except BZ.KnotError as exc:
-        return n.nurbs_error(exc.code)
-    n.pieces.append((t, k, order, ctl[:, :dim]))
+        raise GLUError(f"{ctl.shape[1]} coordinates per control point for a {dim}-coordinate map")
+    _add(n, "curve", "gluNurbsCurve", t, _MAP1, [(k, order)], (t, k, order, ctl[:, :dim]),
+         _end_curve)
 
 
 def gluNurbsSurface(nurb, sKnots, tKnots, control, type) -> None:
@@ -363,46 +396,46 @@ def gluNurbsSurface(nurb, sKnots, tKnots, control, type) -> None:
     if ctl.ndim != 3:
         raise GLUError("Need a 3-dimensional control array")
     sorder, torder = len(sk) - ctl.shape[0], len(tk) - ctl.shape[1]
-    _check_pyopengl(sorder, sk, "sOrder of NURBS surface")
-    _check_pyopengl(torder, tk, "tOrder of NURBS surface")
-    if n.kind != "surface":
-        return n.nurbs_error(13 if n.kind is None else 8)
+    _check_pyopengl(sorder, sk, "sOrder of NURBS surface", "sKnots of NURBS surface")
+    _check_pyopengl(torder, tk, "tOrder of NURBS surface", "tKnots of NURBS surface")
     t = int(type)
-    if t not in _MAP2:
-        return n.error(GLU_INVALID_ENUM)
-    dim, rational = _MAP2[t]
+    dim = _MAP2.get(t, (1, False))[0]
     if ctl.shape[2] < dim:
-        return n.error(GLU_INVALID_VALUE)
-    try:
-        BZ.check_knots(sk, sorder)
-        BZ.check_knots(tk, torder)
-    except BZ.KnotError as exc:
-        return n.nurbs_error(exc.code)
-    n.pieces.append((t, sk, tk, sorder, torder, ctl[:, :, :dim]))
+        raise GLUError(f"{ctl.shape[2]} coordinates per control point for a {dim}-coordinate map")
+    _add(n, "surface", "gluNurbsSurface", t, _MAP2, [(sk, sorder), (tk, torder)],
+         (t, sk, tk, sorder, torder, ctl[:, :, :dim]), _end_surface)
 
 
-def gluBeginTrim(nurb):
+def gluBeginTrim(nurb=None):
+    """GLU 1.3, section 7.4: not emulated (trimming); raises NotEmulatedError."""
     raise NotEmulatedError("gluBeginTrim", "NURBS trimming is not emulated")
 
 
-def gluEndTrim(nurb):
+def gluEndTrim(nurb=None):
+    """GLU 1.3, section 7.4: not emulated (trimming); raises NotEmulatedError."""
     raise NotEmulatedError("gluEndTrim", "NURBS trimming is not emulated")
 
 
-def gluPwlCurve(nurb, data, type):
+def gluPwlCurve(nurb=None, data=None, type=None):
+    """GLU 1.3, section 7.4: not emulated (trimming); raises NotEmulatedError."""
     raise NotEmulatedError("gluPwlCurve", "NURBS trimming is not emulated")
 
 
 def _take(n: GLUnurbs, kind: str, vertex_types, name: str):
-    """End the curve / surface being defined: its maps and its one vertex map, or None (with
-    GLU_NURBS_ERROR7 / 13 when none was begun, 8 without exactly one vertex map)."""
+    """End the curve / surface being defined: its maps and its vertex map, or None: with
+    GLU_NURBS_ERROR7 / 13 when none was begun, silently without a vertex map (libGLU draws
+    nothing then); a curve that had an error reports GLU_NURBS_ERROR9 (libGLU's order)."""
     if n.kind != kind:
+        if n.kind is not None:
+            raise NotEmulatedError(name, "ending a NURBS curve with gluEndSurface or the "
+                                         "reverse")
         n.nurbs_error(7 if kind == "curve" else 13)
         return None
     pieces, n.kind, n.pieces = n.pieces, None, []
+    if kind == "curve" and n.curve_error:
+        n.nurbs_error(9)
     vertex = [p for p in pieces if p[0] in vertex_types]
-    if len(vertex) != 1:
-        n.nurbs_error(8)
+    if not vertex:
         return None
     if n.tessellator:
         raise NotEmulatedError(name, "GLU_NURBS_TESSELLATOR mode is not emulated")
@@ -418,7 +451,10 @@ def _same_breakpoints(bps: list, name: str) -> None:
 def gluEndCurve(nurb) -> None:
     """GLU 1.3, section 7.2: draw the curve: for each Bezier segment, glMap1f of every map,
     then glMapGrid1f + glEvalMesh1(GL_LINE) at the segment's sampling density."""
-    n = _live(nurb)
+    _end_curve(_live(nurb))
+
+
+def _end_curve(n: GLUnurbs) -> None:
     taken = _take(n, "curve", _VERTEX1, "gluEndCurve")
     if taken is None:
         return
@@ -439,23 +475,27 @@ def gluEndCurve(nurb) -> None:
             raise NotEmulatedError("gluEndCurve", "a segment libGLU would subdivide further")
         step = min(step, float(np.float32(vseg.hi - vseg.lo)))  # Curvelist: at most the range
         plan.append((i, 1 + int(np.float32(np.float32(vseg.hi - vseg.lo) / np.float32(step)))))
+    maps = _Maps()
     GL.glPushAttrib(_GL_EVAL_BIT)
     try:
         for i, nu in plan:
             for t, *_ in reversed(pieces):
                 seg = segs[t][i]
-                GL.glMap1f(t, seg.lo, seg.hi, seg.points)
-                GL.glEnable(t)
+                maps.load(t, seg.lo, seg.hi, seg.points)
             if nu is not None:
                 GL.glMapGrid1f(nu, segs[vt][i].lo, segs[vt][i].hi)
                 GL.glEvalMesh1(_GL_LINE, 0, nu)
     finally:
+        maps.restore()
         GL.glPopAttrib()
 
 
 def gluEndSurface(nurb) -> None:
     """GLU 1.3, section 7.3: draw the surface, Bezier patch by patch (s outer, t inner)."""
-    n = _live(nurb)
+    _end_surface(_live(nurb))
+
+
+def _end_surface(n: GLUnurbs) -> None:
     taken = _take(n, "surface", _VERTEX2, "gluEndSurface")
     if taken is None:
         return
@@ -497,7 +537,42 @@ def gluEndSurface(nurb) -> None:
     _draw_surface(pieces, patches, plan, mode)
 
 
+class _Maps:
+    """Loads libGLU's maps (glMap + glEnable).  Compiling a display list with GL_COMPILE,
+    glemu evaluates a glEvalCoord when it is compiled (glemu/GL/_eval.py), so the maps and
+    enables the list sets are also put in place, for the compilation only, and the caller's
+    put back afterwards: the list then holds what libGLU's would evaluate to."""
+
+    def __init__(self) -> None:
+        ctx = _ctx()
+        self.ctx = ctx if ctx.compiling is not None and not ctx.compiling.executes else None
+        if self.ctx is not None:
+            self.saved = (dict(self.ctx.state.maps.maps), dict(self.ctx.state.eval.enabled))
+
+    def load(self, target: int, lo, hi, points, vlo=None, vhi=None) -> None:
+        if vlo is None:
+            GL.glMap1f(target, lo, hi, points)
+        else:
+            GL.glMap2f(target, lo, hi, vlo, vhi, points)
+        GL.glEnable(target)
+        if self.ctx is not None:
+            p = np.asarray(points, np.float32)
+            if vlo is None:
+                EV.map1(self.ctx, target, lo, hi, p.shape[1], p.shape[0], p)
+            else:
+                EV.map2(self.ctx, target, lo, hi, p.shape[1] * p.shape[2], p.shape[0], vlo,
+                        vhi, p.shape[2], p.shape[1], p)
+            self.ctx.state.eval.enabled[target] = True
+
+    def restore(self) -> None:
+        if self.ctx is not None:
+            self.ctx.state.maps.maps.clear()
+            self.ctx.state.maps.maps.update(self.saved[0])
+            self.ctx.state.eval.enabled.update(self.saved[1])
+
+
 def _draw_surface(pieces, patches, plan, mode: int) -> None:
+    maps = _Maps()
     GL.glPushAttrib(_GL_EVAL_BIT)
     saved = [int(x) for x in np.asarray(GL.glGetIntegerv(GL.GL_POLYGON_MODE)).reshape(-1)[:2]]
     GL.glPolygonMode(_GL_FRONT_AND_BACK, mode)
@@ -505,8 +580,7 @@ def _draw_surface(pieces, patches, plan, mode: int) -> None:
         for i, j, ops in plan:
             for t, *_ in reversed(pieces):
                 p = patches[t][i][j]
-                GL.glMap2f(t, p.s_lo, p.s_hi, p.t_lo, p.t_hi, p.points)
-                GL.glEnable(t)
+                maps.load(t, p.s_lo, p.s_hi, p.points, p.t_lo, p.t_hi)
             for op in ops:
                 kind = op[0]
                 if kind == "fan" or kind == "qstrip":
@@ -519,6 +593,7 @@ def _draw_surface(pieces, patches, plan, mode: int) -> None:
                 else:
                     GL.glEvalMesh2(mode, *op[1:])
     finally:
+        maps.restore()
         GL.glPopAttrib()
         GL.glPolygonMode(_GL_FRONT, saved[0])
         GL.glPolygonMode(_GL_BACK, saved[1])

@@ -24,22 +24,28 @@ class KnotError(ValueError):
         self.code = code
 
 
+#: libGLU's knot comparison tolerance: knots closer than this are one knot (TOLERANCE).
+KNOT_TOLERANCE = 1.0e-5
+
+
 def check_knots(knots: np.ndarray, order: int) -> None:
-    """The knot vector rules of GLU 1.3 section 7.3 with libGLU's error numbers: order 1 ..
-    MAX_ORDER (error 1), at least 2 * order knots (2), a non-empty valid range (3),
-    non-decreasing (4), no interior multiplicity above the order (5)."""
+    """The knot vector rules of GLU 1.3 section 7.3 in libGLU's order, with its error numbers:
+    order 1 .. MAX_ORDER (error 1), at least 2 * order knots (2), a valid range
+    knots[order-1] .. knots[n-order] longer than the knot tolerance (3), non-decreasing (4), no
+    multiplicity above the order (5)."""
     n = len(knots)
+    k = [float(x) for x in knots]
     if order < 1 or order > MAX_ORDER:
         raise KnotError(1, f"order {order} is not 1 .. {MAX_ORDER}")
     if n < 2 * order:
         raise KnotError(2, f"{n} knots for order {order}")
-    if np.any(np.diff(knots) < 0):
-        raise KnotError(4, "decreasing knot sequence")
-    if not knots[n - order] > knots[order - 1]:
+    if k[n - order] - k[order - 1] < KNOT_TOLERANCE:
         raise KnotError(3, "valid knot range is empty")
+    if any(b < a for a, b in zip(k[:-1], k[1:])):
+        raise KnotError(4, "decreasing knot sequence")
     run = 1
-    for a, b in zip(knots[:-1], knots[1:]):
-        run = run + 1 if a == b else 1
+    for a, b in zip(k[:-1], k[1:]):
+        run = run + 1 if b - a < KNOT_TOLERANCE else 1
         if run > order:
             raise KnotError(5, "knot multiplicity greater than order")
 
