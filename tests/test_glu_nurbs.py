@@ -109,7 +109,7 @@ def properties(glu, nurb, props) -> None:
                              getattr(glu, value) if isinstance(value, str) else value)
 
 
-@pytest.mark.parametrize("display", ["GLU_FILL", "GLU_OUTLINE_POLYGON"])
+@pytest.mark.parametrize("display", ["GLU_FILL", "GLU_OUTLINE_POLYGON", "GLU_OUTLINE_PATCH"])
 @pytest.mark.parametrize("sampling", list(SAMPLING))
 def test_redbook_surface(diff96, sampling, display):
     """surface.c: a lit bicubic patch with GL_AUTO_NORMAL."""
@@ -124,7 +124,31 @@ def test_redbook_surface(diff96, sampling, display):
         glu.gluEndSurface(nurb)
         glu.gluDeleteNurbsRenderer(nurb)
 
-    diff96.compare(scene).assert_close(0, min_drawn=300)
+    diff96.compare(scene).assert_close(0, min_drawn=100 if display == "GLU_OUTLINE_PATCH" else 300)
+
+
+@pytest.mark.parametrize("n", [5, 12])
+def test_outline_patch_grid(diff, n):
+    """GLU_OUTLINE_PATCH over n x 3 patches: each patch's four edges as line strips, in the
+    order libGLU's recursive splitting leaves them (the order shows where lines overlap: the
+    colour map differs per patch)."""
+    def scene(gl, glu):
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glOrtho(-0.5, n + 0.5, -0.5, n + 0.5, -1.0, 1.0)
+        nurb = glu.gluNewNurbsRenderer()
+        glu.gluNurbsProperty(nurb, glu.GLU_DISPLAY_MODE, glu.GLU_OUTLINE_PATCH)
+        pts = np.zeros((4, n + 1, 3), np.float32)
+        pts[..., 0] = np.linspace(0, n, 4)[:, None]
+        pts[..., 1] = np.arange(n + 1)[None, :]
+        col = np.random.default_rng(n).random((4, n + 1, 4)).astype(np.float32)
+        sk = np.array([0, 0, 1, 2, 3, 3], np.float32)
+        tk = np.array([0, 0] + list(range(1, n)) + [n, n], np.float32)
+        glu.gluBeginSurface(nurb)
+        glu.gluNurbsSurface(nurb, sk, tk, pts, gl.GL_MAP2_VERTEX_3)
+        glu.gluNurbsSurface(nurb, sk, tk, col, gl.GL_MAP2_COLOR_4)
+        glu.gluEndSurface(nurb)
+
+    diff.compare(scene).assert_close(0, min_drawn=200)
 
 
 @pytest.mark.parametrize("rational", [False, True], ids=["vertex3", "vertex4"])

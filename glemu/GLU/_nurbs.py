@@ -16,7 +16,7 @@ orders from the arrays and raise GLUError for an order outside 1 .. 8, too few k
 decreasing knot, before GLU sees them; gluGetNurbsProperty returns the value.
 
 Not emulated (NotEmulatedError): trimming (gluBeginTrim, gluPwlCurve, GLU_MAP1_TRIM_*
-curves), GLU_NURBS_TESSELLATOR mode, GLU_OUTLINE_PATCH, knot vectors that differ between
+curves), GLU_NURBS_TESSELLATOR mode, knot vectors that differ between
 the maps of one surface or curve, and pieces libGLU would subdivide further (more than
 GLU_U_STEP / GLU_V_STEP samples per piece under the error-bound methods).
 """
@@ -101,7 +101,7 @@ _CALLBACKS = (GLU_NURBS_BEGIN, GLU_NURBS_VERTEX, GLU_NURBS_NORMAL, GLU_NURBS_COL
 _GL_EVAL_BIT = 0x00010000
 _GL_FRONT, _GL_BACK, _GL_FRONT_AND_BACK = 0x0404, 0x0405, 0x0408
 _GL_LINE, _GL_FILL = 0x1B01, 0x1B02
-_GL_TRIANGLE_FAN, _GL_QUAD_STRIP = 6, 8
+_PRIMITIVES = {"strip": 3, "fan": 6, "qstrip": 8}  # GL_LINE_STRIP, GL_TRIANGLE_FAN, ...
 _IDENTITY = np.eye(4, dtype=np.float32)
 
 
@@ -500,8 +500,6 @@ def _end_surface(n: GLUnurbs) -> None:
     if taken is None:
         return
     pieces, (vt, _sk, _tk, _so, _to, vctl) = taken
-    if n.display == GLU_OUTLINE_PATCH:
-        raise NotEmulatedError("gluEndSurface", "GLU_DISPLAY_MODE GLU_OUTLINE_PATCH")
     sb = [BZ.breakpoints(p[1], p[3]) for p in pieces]
     tb = [BZ.breakpoints(p[2], p[4]) for p in pieces]
     _same_breakpoints(sb, "gluEndSurface")
@@ -513,12 +511,13 @@ def _end_surface(n: GLUnurbs) -> None:
     patches = {p[0]: BZ.surface_pieces(p[1], p[2], p[3], p[4], p[5]) for p in pieces}
     head = pieces[-1]  # libGLU's patch list starts with the last map given
     ulinear, vlinear = head[3] == 2, head[4] == 2
-    mode = _GL_LINE if n.display == GLU_OUTLINE_POLYGON else _GL_FILL
+    mode = _GL_FILL if n.display == GLU_FILL else _GL_LINE
+    outline = n.display == GLU_OUTLINE_PATCH
     plan = []
     for i in range(len(sb[0]) - 1):
         for j in range(len(tb[0]) - 1):
             vp = patches[vt][i][j]
-            if n.domain_shortcut:
+            if n.domain_shortcut and not outline:
                 nu = max(1, int(np.float32(n.u_rate * np.float32(vp.s_hi - vp.s_lo))))
                 nv = max(1, int(np.float32(n.v_rate * np.float32(vp.t_hi - vp.t_lo))))
                 ops = [("grid", nu, vp.s_lo, vp.s_hi, nv, vp.t_hi, vp.t_lo),
@@ -528,6 +527,11 @@ def _end_surface(n: GLUnurbs) -> None:
             else:
                 steps = SM.patch_steps(n.md, vp.points, rational, vp.s_hi - vp.s_lo,
                                        vp.t_hi - vp.t_lo)
+                if outline:  # drawn before libGLU would consider subdividing
+                    left = TS.outline_starts_left(len(tb[0]) - 1, j)
+                    plan.append((i, j, TS.outline_patch(vp.s_lo, vp.s_hi, vp.t_lo, vp.t_hi,
+                                                        steps, left)))
+                    continue
                 if steps.needs_subdivision():
                     raise NotEmulatedError("gluEndSurface",
                                            "a patch libGLU would subdivide further")
@@ -583,8 +587,8 @@ def _draw_surface(pieces, patches, plan, mode: int) -> None:
                 maps.load(t, p.s_lo, p.s_hi, p.points, p.t_lo, p.t_hi)
             for op in ops:
                 kind = op[0]
-                if kind == "fan" or kind == "qstrip":
-                    GL.glBegin(_GL_TRIANGLE_FAN if kind == "fan" else _GL_QUAD_STRIP)
+                if kind in _PRIMITIVES:
+                    GL.glBegin(_PRIMITIVES[kind])
                     for u, v in op[1]:
                         GL.glEvalCoord2f(u, v)
                     GL.glEnd()

@@ -203,8 +203,27 @@ def tessellate_patch(s0, s1, t0, t1, steps, ulinear: bool, vlinear: bool) -> lis
     return _rect_gen(arcs, n_u - 2, n_v - 2)
 
 
-def outline_patch(s0, s1, t0, t1, steps) -> list[list[Pt]]:
-    """GLU_OUTLINE_PATCH: the four edges as line strips (each from its end to its start, as
-    libGLU's Slicer::outline draws them)."""
+def outline_starts_left(n: int, j: int) -> bool:
+    """Whether libGLU's outline of the patch in t interval ``j`` (of ``n``) starts at its left
+    edge (else its right one).  libGLU outlines the arcs of the patch's bin from the first one,
+    and which arc is first follows from how the bin was split (Subdivider::splitInT halves the
+    breakpoint range recursively; each partition re-stacks the arcs): a split below the patch
+    puts the right edge first, a real split above it the left edge, and a split at the last
+    breakpoint swaps them.  (Measured on libGLU for 1 .. 11 intervals, all patches.)"""
+    left, start, end = False, 0, n + 1
+    while start != end:
+        i = start + (end - start) // 2
+        if j + 1 <= i:
+            left, end = False, i
+        else:
+            left, start = (True if 0 < i < n else not left), i + 1
+    return left
+
+
+def outline_patch(s0, s1, t0, t1, steps, starts_left: bool) -> list:
+    """GLU_OUTLINE_PATCH: the four edges as line strips, each from its end to its start,
+    clockwise (left, top, right, bottom) from the left or the right edge (libGLU's
+    Subdivider::outline / Slicer::outline)."""
     arcs = border(s0, s1, t0, t1, steps.s_side, steps.t_side)
-    return [list(reversed(arcs[k])) for k in ("bot", "left", "top", "right")]
+    order = ("left", "top", "right", "bot") if starts_left else ("right", "bot", "left", "top")
+    return [("strip", list(reversed(arcs[k]))) for k in order]
