@@ -535,9 +535,84 @@ def test_knot_values(diff, case):
     assert a == e and len(e) == 1
 
 
+def _callback_log(glu, gl, what: str, data: bool, sampling: str):
+    """GLU_NURBS_TESSELLATOR mode: every callback with its values (texture coordinates read
+    through the raw pointer PyOpenGL passes)."""
+    log = []
+    user = object()
+    nurb = glu.gluNewNurbsRenderer()
+    glu.gluNurbsProperty(nurb, glu.GLU_NURBS_MODE, glu.GLU_NURBS_TESSELLATOR)
+    properties(glu, nurb, SAMPLING[sampling])
+
+    def rec(kind, size=None):
+        def fn(*args):
+            if data:
+                assert args[-1] is user
+                args = args[:-1]
+            if kind == "tex":
+                vals = [args[0][k] for k in range(size)]
+            else:
+                vals = [float(x) for x in np.ravel(args[0])] if args else []
+            log.append((kind, vals))
+        return fn
+
+    names = {"begin": "GLU_NURBS_BEGIN", "vertex": "GLU_NURBS_VERTEX",
+             "normal": "GLU_NURBS_NORMAL", "color": "GLU_NURBS_COLOR",
+             "tex": "GLU_NURBS_TEXTURE_COORD", "end": "GLU_NURBS_END"}
+    for kind, name in names.items():
+        glu.gluNurbsCallback(nurb, getattr(glu, name + ("_DATA" if data else "")),
+                             rec(kind, 2))
+    if data:
+        glu.gluNurbsCallbackData(nurb, user)
+    if what == "curve":
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glOrtho(-5.0, 5.0, -5.0, 5.0, -5.0, 5.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        ctl = np.array([[-4, -4, 0, 1], [-2, 4, 1, 1], [2, -4, -1, 2], [4, 4, 0, 1],
+                        [4.5, -1, 2, 0.5]], np.float32)
+        k = np.array([0, 0, 0, 0, 0.5, 2, 2, 2, 2], np.float32)
+        glu.gluBeginCurve(nurb)
+        glu.gluNurbsCurve(nurb, k, ctl[:, :3] * 0.5 + 0.5, gl.GL_MAP1_TEXTURE_COORD_3)
+        glu.gluNurbsCurve(nurb, k, ctl, gl.GL_MAP1_VERTEX_4)
+        glu.gluEndCurve(nurb)
+    else:
+        wavy_view(gl, glu)
+        ns, nt = 5, 4
+        sk, tk = knots(ns, 4), knots(nt, 3)
+        glu.gluBeginSurface(nurb)
+        glu.gluNurbsSurface(nurb, sk, tk, wavy_points(ns, nt, True), gl.GL_MAP2_VERTEX_4)
+        col = np.random.default_rng(3).random((ns, nt, 4)).astype(np.float32)
+        glu.gluNurbsSurface(nurb, sk, tk, col, gl.GL_MAP2_COLOR_4)
+        glu.gluNurbsSurface(nurb, sk, tk, col[..., :2], gl.GL_MAP2_TEXTURE_COORD_2)
+        if what == "normal_map":
+            glu.gluNurbsSurface(nurb, sk, tk, col[..., 1:], gl.GL_MAP2_NORMAL)
+        glu.gluEndSurface(nurb)
+    return log
+
+
+@pytest.mark.parametrize("data", [False, True], ids=["plain", "data"])
+@pytest.mark.parametrize("what,sampling", [("surface", "path_length_default"),
+                                           ("surface", "parametric_error"),
+                                           ("surface", "domain_distance"),
+                                           ("normal_map", "path_length_fine"),
+                                           ("curve", "path_length_default")])
+def test_tessellator_callbacks(diff, what, sampling, data):
+    """GLU_NURBS_TESSELLATOR: the same callbacks in the same order with the same values
+    (within 5e-7 of the largest magnitude, i.e. 2 float32 ulps: glemu evaluates as Mesa's GL
+    evaluators do, libGLU with its own evaluator; measured at most 2.4e-7).  Normals are the normal
+    map's where there is one, else computed."""
+    e = mesa_query(diff, lambda gl: _callback_log(PGLU, gl, what, data, sampling))
+    a = glemu_query(diff, lambda gl: _callback_log(EGLU, gl, what, data, sampling))
+    assert [(k, len(v)) for k, v in a] == [(k, len(v)) for k, v in e]
+    assert len(e) > (15 if what == "curve" else 300)
+    av = np.array([x for _, v in a for x in v])
+    ev = np.array([x for _, v in e for x in v])
+    np.testing.assert_allclose(av, ev, rtol=0, atol=5e-7 * max(1.0, float(np.abs(ev).max())))
+
+
 def test_not_emulated():
-    """Trimming and GLU_NURBS_TESSELLATOR mode raise NotEmulatedError, never draw something
-    else."""
+    """Trimming and GLU_NURBS_TESSELLATOR mode with an outline display mode raise
+    NotEmulatedError, never draw something else."""
     nurb = EGLU.gluNewNurbsRenderer()
     EGLU.gluBeginSurface(nurb)
     with pytest.raises(NotEmulatedError):
@@ -545,6 +620,7 @@ def test_not_emulated():
     with pytest.raises(NotEmulatedError):
         EGLU.gluPwlCurve(nurb, np.zeros((3, 2), np.float32), EGLU.GLU_MAP1_TRIM_2)
     EGLU.gluNurbsProperty(nurb, EGLU.GLU_NURBS_MODE, EGLU.GLU_NURBS_TESSELLATOR)
+    EGLU.gluNurbsProperty(nurb, EGLU.GLU_DISPLAY_MODE, EGLU.GLU_OUTLINE_POLYGON)
     EGLU.gluNurbsSurface(nurb, knots(4, 4), knots(4, 4), wavy_points(4, 4, False), 0xDB7)
     with pytest.raises(NotEmulatedError):
         EGLU.gluEndSurface(nurb)

@@ -15,8 +15,11 @@ gluNurbsSurface(nurb, sKnots, tKnots, control[ns][nt][dim], type) derive counts,
 orders from the arrays and raise GLUError for an order outside 1 .. 8, too few knots or a
 decreasing knot, before GLU sees them; gluGetNurbsProperty returns the value.
 
+GLU_NURBS_TESSELLATOR mode hands the same primitives, evaluated, to the callbacks
+(:mod:`glemu.GLU._nurbs_callbacks`).
+
 Not emulated (NotEmulatedError): trimming (gluBeginTrim, gluPwlCurve, GLU_MAP1_TRIM_*
-curves), GLU_NURBS_TESSELLATOR mode, knot vectors that differ between
+curves), GLU_NURBS_TESSELLATOR mode with the outline display modes, knot vectors that differ between
 the maps of one surface or curve, and pieces libGLU would subdivide further (more than
 GLU_U_STEP / GLU_V_STEP samples per piece under the error-bound methods).
 """
@@ -31,6 +34,7 @@ from glemu.commands import evaluators as EV
 from glemu.error import GLUError, NotEmulatedError
 from glemu.GL._immediate import _ctx
 from glemu.GLU import _nurbs_bezier as BZ
+from glemu.GLU import _nurbs_callbacks as CB
 from glemu.GLU import _nurbs_sampling as SM
 from glemu.GLU import _nurbs_tess as TS
 from glemu.GLU._constants import (
@@ -43,22 +47,10 @@ from glemu.GLU._constants import (
     GLU_INVALID_VALUE,
     GLU_MAP1_TRIM_2,
     GLU_MAP1_TRIM_3,
-    GLU_NURBS_BEGIN,
-    GLU_NURBS_BEGIN_DATA,
-    GLU_NURBS_COLOR,
-    GLU_NURBS_COLOR_DATA,
-    GLU_NURBS_END,
-    GLU_NURBS_END_DATA,
     GLU_NURBS_ERROR,
     GLU_NURBS_MODE,
-    GLU_NURBS_NORMAL,
-    GLU_NURBS_NORMAL_DATA,
     GLU_NURBS_RENDERER,
     GLU_NURBS_TESSELLATOR,
-    GLU_NURBS_TEXTURE_COORD,
-    GLU_NURBS_TEXTURE_COORD_DATA,
-    GLU_NURBS_VERTEX,
-    GLU_NURBS_VERTEX_DATA,
     GLU_OBJECT_PARAMETRIC_ERROR,
     GLU_OBJECT_PATH_LENGTH,
     GLU_OUTLINE_PATCH,
@@ -93,10 +85,7 @@ _SAMPLING = {int(GLU_PATH_LENGTH): SM.PATH_LENGTH, int(GLU_PARAMETRIC_ERROR): SM
              int(GLU_OBJECT_PATH_LENGTH): SM.OBJECT_PATH,
              int(GLU_OBJECT_PARAMETRIC_ERROR): SM.OBJECT_PARAMETRIC}
 _SAMPLING_BACK = {v: k for k, v in _SAMPLING.items()}
-_CALLBACKS = (GLU_NURBS_BEGIN, GLU_NURBS_VERTEX, GLU_NURBS_NORMAL, GLU_NURBS_COLOR,
-              GLU_NURBS_TEXTURE_COORD, GLU_NURBS_END, GLU_NURBS_BEGIN_DATA,
-              GLU_NURBS_VERTEX_DATA, GLU_NURBS_NORMAL_DATA, GLU_NURBS_COLOR_DATA,
-              GLU_NURBS_TEXTURE_COORD_DATA, GLU_NURBS_END_DATA)
+
 
 _GL_EVAL_BIT = 0x00010000
 _GL_FRONT, _GL_BACK, _GL_FRONT_AND_BACK = 0x0404, 0x0405, 0x0408
@@ -268,7 +257,7 @@ def _autoload(n: GLUnurbs) -> None:
 # -- callbacks -----------------------------------------------------------------------------------
 def gluNurbsCallback(nurb, which, CallBackFunc):
     """GLU 1.3, section 7.7: GLU_NURBS_ERROR (``function(error_code)``) and the
-    GLU_NURBS_TESSELLATOR callbacks (kept, but that mode is not emulated).  ``None`` removes a
+    GLU_NURBS_TESSELLATOR mode callbacks (see :mod:`glemu.GLU._nurbs_callbacks`).  ``None`` removes a
     callback; another ``which`` raises ValueError, as PyOpenGL does before libGLU sees it."""
     n = _live(nurb)
     w = int(which)
@@ -276,7 +265,7 @@ def gluNurbsCallback(nurb, which, CallBackFunc):
         raise TypeError("a NURBS callback must be callable")
     if w == GLU_NURBS_ERROR:
         n.error_callback = CallBackFunc
-    elif w in _CALLBACKS:
+    elif w in CB.CALLBACKS:
         if CallBackFunc is None:
             n.callbacks.pop(w, None)
         else:
@@ -437,8 +426,6 @@ def _take(n: GLUnurbs, kind: str, vertex_types, name: str):
     vertex = [p for p in pieces if p[0] in vertex_types]
     if not vertex:
         return None
-    if n.tessellator:
-        raise NotEmulatedError(name, "GLU_NURBS_TESSELLATOR mode is not emulated")
     return pieces, vertex[0]
 
 
@@ -475,6 +462,18 @@ def _end_curve(n: GLUnurbs) -> None:
             raise NotEmulatedError("gluEndCurve", "a segment libGLU would subdivide further")
         step = min(step, float(np.float32(vseg.hi - vseg.lo)))  # Curvelist: at most the range
         plan.append((i, 1 + int(np.float32(np.float32(vseg.hi - vseg.lo) / np.float32(step)))))
+    if n.tessellator:
+        # GLU_NURBS_TESSELLATOR: libGLU still enables the maps, without loading them
+        sink = CB.Sink(n.callbacks, n.user_data)
+        for i, nu in plan:
+            for t, *_ in reversed(pieces):
+                GL.glEnable(t)
+            if nu is not None:
+                seg = segs[vt][i]
+                vals = CB.evaluate_curve({t: segs[t][i] for t, *_ in pieces},
+                                         CB.curve_points(seg.lo, seg.hi, nu))
+                sink.primitive(_PRIMITIVES["strip"], vals)
+        return
     maps = _Maps()
     GL.glPushAttrib(_GL_EVAL_BIT)
     try:
@@ -538,7 +537,33 @@ def _end_surface(n: GLUnurbs) -> None:
                 ops = TS.tessellate_patch(vp.s_lo, vp.s_hi, vp.t_lo, vp.t_hi, steps,
                                           ulinear, vlinear)
             plan.append((i, j, ops))
-    _draw_surface(pieces, patches, plan, mode)
+    if n.tessellator:
+        if n.display != GLU_FILL:
+            raise NotEmulatedError("gluEndSurface", "GLU_NURBS_TESSELLATOR mode with a "
+                                                    "GLU_DISPLAY_MODE other than GLU_FILL")
+        _callback_surface(n, pieces, patches, plan)
+    else:
+        _draw_surface(pieces, patches, plan, mode)
+
+
+def _callback_surface(n: GLUnurbs, pieces, patches, plan) -> None:
+    """GLU_NURBS_TESSELLATOR: the renderer's primitives, evaluated, to the callbacks - patch
+    by patch in the reverse order (libGLU stacks the patches' meshes, then evaluates the
+    stack); libGLU still brackets them with glPushAttrib(GL_EVAL_BIT) and enables the maps per
+    patch as it goes."""
+    sink = CB.Sink(n.callbacks, n.user_data)
+    GL.glPushAttrib(_GL_EVAL_BIT)
+    try:
+        for _ in plan:
+            for t, *_ in reversed(pieces):
+                GL.glEnable(t)
+    finally:
+        GL.glPopAttrib()
+    for i, j, ops in reversed(plan):
+        maps = {t: patches[t][i][j] for t, *_ in pieces}
+        for mode, uv in CB.patch_primitives(ops):
+            sink.primitive(mode, CB.evaluate_patch(maps, uv, sink.wants("normal")))
+
 
 
 class _Maps:
