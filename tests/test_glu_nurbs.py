@@ -197,12 +197,15 @@ def checker_texture(gl) -> None:
     gl.glEnable(gl.GL_TEXTURE_2D)
 
 
-@pytest.mark.parametrize("variant", ["linear_s", "linear_t", "thin", "order2x2"])
+@pytest.mark.parametrize("variant", ["linear_s", "linear_t", "thin", "thin_parametric",
+                                     "order2x2"])
 def test_textured_surface_shapes(diff96, variant):
     """Order-2 (linear) directions and a thin patch (no interior grid: the patch is filled from
-    its edges alone), with a GL_MAP2_TEXTURE_COORD_2 map, unlit."""
+    its edges alone; under GLU_PARAMETRIC_ERROR its t step is below the GLU_V_STEP minimum,
+    which libGLU ignores - it only subdivides for s), with a GL_MAP2_TEXTURE_COORD_2 map,
+    unlit."""
     ns, nt, so, to = {"linear_s": (3, 5, 2, 3), "linear_t": (5, 3, 4, 2), "thin": (4, 4, 4, 4),
-                      "order2x2": (3, 3, 2, 2)}[variant]
+                      "thin_parametric": (4, 4, 4, 4), "order2x2": (3, 3, 2, 2)}[variant]
 
     def scene(gl, glu):
         wavy_view(gl, glu)
@@ -210,8 +213,10 @@ def test_textured_surface_shapes(diff96, variant):
         checker_texture(gl)
         nurb = glu.gluNewNurbsRenderer()
         sk, tk = knots(ns, so), knots(nt, to)
-        if variant == "thin":
+        if variant.startswith("thin"):
             sk = np.array([0, 0, 0, 0, 0.05, 0.05, 0.05, 0.05], np.float32)
+        if variant == "thin_parametric":
+            properties(glu, nurb, SAMPLING["parametric_error"])
         glu.gluBeginSurface(nurb)
         glu.gluNurbsSurface(nurb, sk, tk, wavy_points(ns, nt, False), gl.GL_MAP2_VERTEX_3)
         st = np.zeros((ns, nt, 2), np.float32)
@@ -627,3 +632,21 @@ def test_not_emulated():
     EGLU.gluDeleteNurbsRenderer(nurb)
     with pytest.raises(GLUError):
         EGLU.gluBeginCurve(nurb)
+
+
+def test_subdivision_not_emulated(diff):
+    """A patch needing more samples in s than GLU_U_STEP allows is subdivided by libGLU
+    (with degenerate triangles where its edges are split, in an order glemu does not
+    reproduce): NotEmulatedError, not a different drawing."""
+    def scene(gl, glu):
+        wavy_view(gl, glu)
+        nurb = glu.gluNewNurbsRenderer()
+        properties(glu, nurb, [("GLU_SAMPLING_TOLERANCE", 1.0), ("GLU_U_STEP", 10.0)])
+        glu.gluBeginSurface(nurb)
+        glu.gluNurbsSurface(nurb, knots(4, 4), knots(4, 4), wavy_points(4, 4, False),
+                            gl.GL_MAP2_VERTEX_3)
+        glu.gluEndSurface(nurb)
+
+    diff.mesa_frame(scene)  # libGLU draws it
+    with pytest.raises(NotEmulatedError):
+        diff.glemu_frame(scene)

@@ -21,7 +21,8 @@ GLU_NURBS_TESSELLATOR mode hands the same primitives, evaluated, to the callback
 Not emulated (NotEmulatedError): trimming (gluBeginTrim, gluPwlCurve, GLU_MAP1_TRIM_*
 curves), GLU_NURBS_TESSELLATOR mode with the outline display modes, knot vectors that differ between
 the maps of one surface or curve, and pieces libGLU would subdivide further (more than
-GLU_U_STEP / GLU_V_STEP samples per piece under the error-bound methods).
+GLU_U_STEP samples per piece in s under the error-bound methods; libGLU never subdivides for
+t).
 """
 from __future__ import annotations
 
@@ -531,9 +532,11 @@ def _end_surface(n: GLUnurbs) -> None:
                     plan.append((i, j, TS.outline_patch(vp.s_lo, vp.s_hi, vp.t_lo, vp.t_hi,
                                                         steps, left)))
                     continue
-                if steps.needs_subdivision():
-                    raise NotEmulatedError("gluEndSurface",
-                                           "a patch libGLU would subdivide further")
+                # libGLU's Patchlist::needsSamplingSubdivision reads the s direction's flag
+                # for both directions: only a too-small s step makes it subdivide the patch
+                if steps.s < steps.s_min:
+                    raise NotEmulatedError("gluEndSurface", "a patch libGLU would subdivide "
+                                           "(more than GLU_U_STEP samples per patch in s)")
                 ops = TS.tessellate_patch(vp.s_lo, vp.s_hi, vp.t_lo, vp.t_hi, steps,
                                           ulinear, vlinear)
             plan.append((i, j, ops))

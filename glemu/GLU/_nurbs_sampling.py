@@ -110,9 +110,6 @@ class Steps:
     s_min: float = 0.0
     t_min: float = 0.0
 
-    def needs_subdivision(self) -> bool:
-        return self.s < self.s_min or self.t < self.t_min
-
 
 def _uniform(count: float, rng: float) -> tuple[float, float]:
     step = float(F(rng / count)) if count >= 1.0 else rng
