@@ -35,9 +35,10 @@ def test_get_string(diff):
     for name in (0, 100802, EGLU.GLU_INVALID_ENUM):
         assert EGLU.gluGetString(name) is None is PGLU.gluGetString(name)
     # libGLU advertises its NURBS tessellator and object-space tessellation; glemu emulates
-    # neither, so it advertises nothing.
-    assert PGLU.gluGetString(PGLU.GLU_EXTENSIONS).startswith(b"GLU_EXT_")
-    assert EGLU.gluGetString(EGLU.GLU_EXTENSIONS) == b""
+    # both (tests/test_glu_nurbs.py), trailing space included.
+    assert EGLU.gluGetString(EGLU.GLU_EXTENSIONS) == PGLU.gluGetString(PGLU.GLU_EXTENSIONS)
+    assert EGLU.gluCheckExtension(b"GLU_EXT_nurbs_tessellator",
+                                  EGLU.gluGetString(EGLU.GLU_EXTENSIONS)) == 1
 
 
 def test_check_extension(diff):

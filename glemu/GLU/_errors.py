@@ -90,10 +90,9 @@ def gluErrorString(error):
     return _ERRORS.get(int(error))
 
 
-#: GLU_VERSION and GLU_EXTENSIONS.  libGLU advertises GLU_EXT_nurbs_tessellator and
-#: GLU_EXT_object_space_tess; glemu emulates neither NURBS nor the tessellator, so it
-#: advertises no extension.
-_STRINGS = {100800: b"1.3", 100801: b""}
+#: GLU_VERSION and GLU_EXTENSIONS: libGLU's string, both extensions being emulated
+#: (GLU_NURBS_TESSELLATOR mode and the object-space sampling methods, glemu/GLU/_nurbs.py).
+_STRINGS = {100800: b"1.3", 100801: b"GLU_EXT_nurbs_tessellator GLU_EXT_object_space_tess "}
 
 
 def gluGetString(name):
