@@ -8,21 +8,23 @@ glEvalCoord2f around the grid (:mod:`glemu.GLU._nurbs_tess`).  glemu issues the 
 calls through :mod:`glemu.GL`, so the frames are those of libGLU on the same GL, display lists
 and feedback mode included.  The calls are bracketed as libGLU brackets them:
 glPushAttrib(GL_EVAL_BIT) ... glPopAttrib, and for surfaces glPolygonMode (GL_FILL, or GL_LINE
-for GLU_OUTLINE_POLYGON) with the previous polygon modes put back afterwards.
+for the outline modes) with the previous polygon modes put back afterwards.  GLU_OUTLINE_PATCH
+draws each patch's four sampled edges as line strips.
 
 PyOpenGL's conventions: gluNurbsCurve(nurb, knots, control[n][dim], type) and
 gluNurbsSurface(nurb, sKnots, tKnots, control[ns][nt][dim], type) derive counts, strides and
 orders from the arrays and raise GLUError for an order outside 1 .. 8, too few knots or a
-decreasing knot, before GLU sees them; gluGetNurbsProperty returns the value.
+decreasing knot (below the first one: PyOpenGL's test), before GLU sees them;
+gluGetNurbsProperty returns the value.
 
 GLU_NURBS_TESSELLATOR mode hands the same primitives, evaluated, to the callbacks
 (:mod:`glemu.GLU._nurbs_callbacks`).
 
 Not emulated (NotEmulatedError): trimming (gluBeginTrim, gluPwlCurve, GLU_MAP1_TRIM_*
-curves), GLU_NURBS_TESSELLATOR mode with the outline display modes, knot vectors that differ between
-the maps of one surface or curve, and pieces libGLU would subdivide further (more than
-GLU_U_STEP samples per piece in s under the error-bound methods; libGLU never subdivides for
-t).
+curves), GLU_NURBS_TESSELLATOR mode with the outline display modes, knot vectors that differ
+between the maps of one surface or curve, two maps of one kind, a surface begun inside a curve,
+and pieces libGLU would subdivide further (more than GLU_U_STEP samples per piece in s under
+the error-bound methods; libGLU never subdivides for t).
 """
 from __future__ import annotations
 
@@ -258,8 +260,8 @@ def _autoload(n: GLUnurbs) -> None:
 # -- callbacks -----------------------------------------------------------------------------------
 def gluNurbsCallback(nurb, which, CallBackFunc):
     """GLU 1.3, section 7.7: GLU_NURBS_ERROR (``function(error_code)``) and the
-    GLU_NURBS_TESSELLATOR mode callbacks (see :mod:`glemu.GLU._nurbs_callbacks`).  ``None`` removes a
-    callback; another ``which`` raises ValueError, as PyOpenGL does before libGLU sees it."""
+    GLU_NURBS_TESSELLATOR mode callbacks (see :mod:`glemu.GLU._nurbs_callbacks`).  ``None``
+    removes a callback; another ``which`` raises ValueError, as PyOpenGL does before libGLU sees it."""
     n = _live(nurb)
     w = int(which)
     if CallBackFunc is not None and not callable(CallBackFunc):
