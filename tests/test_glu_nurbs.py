@@ -354,7 +354,8 @@ def _feedback(gl, draw):
                                       "domain_distance"])
 def test_surface_feedback(diff, sampling):
     """The primitives themselves: the same polygons, vertex for vertex (window coordinates
-    within 2e-4 pixel / depth unit: the last-bit differences of the Bezier control points)."""
+    within 3e-5 pixel / depth unit: the last-bit differences of the Bezier control points;
+    measured 7.6e-6)."""
     def draw(gl, glu):
         wavy_view(gl, glu)
         nurb = glu.gluNewNurbsRenderer()
@@ -369,7 +370,7 @@ def test_surface_feedback(diff, sampling):
     assert [t for t, _ in a] == [t for t, _ in e]
     assert len(e) > 40
     for (_, av), (_, ev) in zip(a, e):
-        np.testing.assert_allclose(av, ev, atol=2e-4)
+        np.testing.assert_allclose(av, ev, atol=3e-5)
 
 
 CURVE_SAMPLING = ["path_length_default", "path_length_fine", "parametric_error",
