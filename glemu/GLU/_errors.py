@@ -8,7 +8,7 @@ None (libGLU's NULL).
 from __future__ import annotations
 
 from glemu import _enums as E
-from glemu.error import GLError, GLUError, NotEmulatedError, NullFunctionError
+from glemu.error import GLError, GLUError, NullFunctionError
 
 __all__ = ["GLError", "GLUError", "NullFunctionError", "gluCheckExtension", "gluErrorString",
            "gluGetString"]
@@ -90,10 +90,9 @@ def gluErrorString(error):
     return _ERRORS.get(int(error))
 
 
-#: GLU_VERSION and GLU_EXTENSIONS.  libGLU advertises GLU_EXT_nurbs_tessellator and
-#: GLU_EXT_object_space_tess; glemu emulates neither NURBS nor the tessellator, so it
-#: advertises no extension.
-_STRINGS = {100800: b"1.3", 100801: b""}
+#: GLU_VERSION and GLU_EXTENSIONS: libGLU's string, both extensions being emulated
+#: (GLU_NURBS_TESSELLATOR mode and the object-space sampling methods, glemu/GLU/_nurbs.py).
+_STRINGS = {100800: b"1.3", 100801: b"GLU_EXT_nurbs_tessellator GLU_EXT_object_space_tess "}
 
 
 def gluGetString(name):
@@ -113,27 +112,3 @@ def gluCheckExtension(extName, extString):
     name = _as_bytes(extName).split(b"\0", 1)[0]
     names = _as_bytes(extString).split(b"\0", 1)[0].split(b" ")
     return 1 if name and name in names else 0
-
-
-_NOT_EMULATED = (
-    # NURBS (GLU 1.3, section 7)
-    "gluNewNurbsRenderer", "gluDeleteNurbsRenderer", "gluBeginCurve", "gluEndCurve",
-    "gluBeginSurface", "gluEndSurface", "gluBeginTrim", "gluEndTrim", "gluNurbsCurve",
-    "gluNurbsSurface", "gluPwlCurve", "gluNurbsCallback", "gluNurbsCallbackData",
-    "gluNurbsCallbackDataEXT", "gluNurbsProperty", "gluGetNurbsProperty",
-    "gluLoadSamplingMatrices",
-)
-
-
-def _not_emulated(name: str):
-    def fn(*args, **kwargs):
-        raise NotEmulatedError(name, "GLU NURBS are not emulated")
-
-    fn.__name__ = fn.__qualname__ = name
-    fn.__doc__ = f"{name} is not emulated by glemu; calling it raises NotEmulatedError."
-    return fn
-
-
-for _name in _NOT_EMULATED:
-    globals()[_name] = _not_emulated(_name)
-    __all__.append(_name)
