@@ -338,7 +338,7 @@ def test_not_emulated_function_raises_naming_it(diff):
     import glemu.GL as G
 
     diff.glemu.reset()
-    for name, args in (("glPixelMapfv", (G.GL_PIXEL_MAP_I_TO_I, 1, [0.0])),
+    for name, args in (("glIndexPointer", (G.GL_FLOAT, 0, None)),
                        ("glFogCoordf", (1.0,))):
         with pytest.raises(NotEmulatedError) as info:
             getattr(G, name)(*args)

@@ -474,7 +474,6 @@ def test_pixel_transfer_read_pixels(diff, fmt, gltype):
 
 def test_pixel_transfer_other_parameters(diff):
     import glemu.GL as G
-    from glemu.error import NotEmulatedError
 
     def defaults(gl):
         for name, value in (("GL_MAP_COLOR", 0), ("GL_INDEX_SHIFT", 0), ("GL_DEPTH_SCALE", 1),
@@ -487,5 +486,5 @@ def test_pixel_transfer_other_parameters(diff):
     mesa, raising, recording = error_codes(diff, lambda gl: gl.glPixelTransferf(gl.GL_RGBA, 1.0))
     assert mesa == raising == recording == 0x0500
     diff.glemu.reset()
-    with pytest.raises(NotEmulatedError, match="glPixelTransfer"):
-        G.glPixelTransferf(G.GL_DEPTH_SCALE, 2.0)
+    G.glPixelTransferf(G.GL_DEPTH_SCALE, 2.0)  # emulated since (tests/test_pixel_maps.py)
+    assert G.glGetFloatv(G.GL_DEPTH_SCALE) == 2.0

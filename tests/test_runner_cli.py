@@ -89,13 +89,13 @@ def test_not_emulated_names_the_function_and_the_call(tmp_path):
     script = _script(tmp_path, "evaluators.py", """\
         def display():
             glClear(GL_COLOR_BUFFER_BIT)
-            glPixelMapfv(GL_PIXEL_MAP_I_TO_I, 1, [0.0])
+            glIndexPointer(GL_FLOAT, 0, None)
             glutSwapBuffers()
         """, WINDOW + "glutMainLoop()\n")
     proc = glemu_run(["--headless", str(script)])
     assert proc.returncode == 1
     last = proc.stderr.strip().splitlines()[-1]
-    assert "glPixelMapfv is not emulated by glemu" in last
+    assert "glIndexPointer is not emulated by glemu" in last
     assert f"{script}:6 (in display)" in last
 
 

@@ -180,10 +180,10 @@ def test_script_exceptions_propagate_and_state_is_reset(tmp_path):
 
     script = write_script(tmp_path, "s.py", HEADER + textwrap.dedent("""\
         def display():
-            glPixelMapfv(GL_PIXEL_MAP_I_TO_I, 1, [0.0])
+            glIndexPointer(GL_FLOAT, 0, None)
         """) + SIMPLE_WINDOW + "glutMainLoop()\n")
     before = _current.ctx  # another test's context may be current in this process
-    with pytest.raises(NotEmulatedError, match="glPixelMapfv"):
+    with pytest.raises(NotEmulatedError, match="glIndexPointer"):
         run_script(str(script))
     assert not _core.STATE.initialized and not _core.STATE.windows
     assert _current.ctx is before  # the script's window context is gone, the caller's is back

@@ -1,11 +1,13 @@
-"""Pixel storage, the raster position and pixel rectangles (GL 2.1 specification, sections
-2.13, 3.6 and 3.7): glPixelStore, glPixelZoom, glRasterPos, glWindowPos, glBitmap, glDrawPixels.
+"""Pixel storage, pixel transfer, the raster position and pixel rectangles (GL 2.1
+specification, sections 2.13, 3.6 and 3.7): glPixelStore, glPixelTransfer, glPixelMap,
+glGetPixelMap, glPixelZoom, glRasterPos, glWindowPos, glBitmap, glDrawPixels.
 """
 from __future__ import annotations
 
 import numpy as np
 
 from glemu import _enums as E
+from glemu.commands import pixel_transfer as PT
 from glemu.commands import pixels as PX
 from glemu.GL._immediate import _ctx
 
@@ -107,11 +109,15 @@ def glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap):
 
 
 def _rgba_image(ctx, w, h, fmt, gltype, pixels):
+    """The client image unpacked now: RGBA colours, or the indices of GL_COLOR_INDEX data
+    (converted when the command runs, under the pixel transfer modes of that time)."""
     if pixels is None or w <= 0 or h <= 0:
         return None
-    if int(fmt) not in PX.COLOR_FORMATS or int(gltype) not in PX.TYPES:
+    if not PX.can_unpack(fmt, gltype):
         return None
     img = PX.unpack(ctx, w, h, fmt, gltype, pixels)
+    if int(fmt) == PX.GL_COLOR_INDEX:
+        return img
     if img.dtype == np.uint8:
         # 8-bit data keep their exact values (the common case): RGBA8 texels.
         rgba = np.rint(PX.to_rgba(img.astype(np.float64) / 255.0, fmt) * 255.0)
@@ -133,6 +139,53 @@ def glPixelTransferf(pname, param):
 
 def glPixelTransferi(pname, param):
     return _ctx().call("glPixelTransferi", PX.pixel_transfer, pname, int(param))
+
+
+# -- pixel maps (section 3.6.3) ---------------------------------------------------------------
+_MAP_TYPES = {"f": np.float64, "ui": np.uint32, "us": np.uint16}
+
+
+def _pixel_map(kind: str):
+    name = f"glPixelMap{kind}v"
+
+    def pixel_map(map, mapsize, values):
+        """PyOpenGL's form: (map, mapsize, values) - values a sequence, array or number, of
+        which the first ``mapsize`` are read."""
+        n = int(mapsize)
+        arr = np.asarray(values if values is not None else [], dtype=_MAP_TYPES[kind]).reshape(-1)
+        if 1 <= n <= PT.MAX_PIXEL_MAP_TABLE and arr.size < n:
+            raise ValueError(f"{name}: {arr.size} values given for a map of {n} entries")
+        return _ctx().call(name, PT.pixel_map, map, n, arr[:max(n, 0)].copy(), kind)
+
+    pixel_map.__name__ = name
+    return pixel_map
+
+
+glPixelMapfv = _pixel_map("f")
+glPixelMapuiv = _pixel_map("ui")
+glPixelMapusv = _pixel_map("us")
+
+
+def _get_pixel_map(kind: str):
+    name = f"glGetPixelMap{kind}v"
+
+    def get_pixel_map(map, values=None):
+        """PyOpenGL's return: a numpy array of the map's entries (float32, uint32, uint16), a
+        numpy scalar for a map of one entry; copied into ``values`` too when given."""
+        out = _ctx().call(name, PT.get_pixel_map, map, kind, compiled=False)
+        if out is None:
+            return None
+        if values is not None:
+            np.copyto(np.asarray(values).reshape(-1)[:out.size], out, casting="unsafe")
+        return out[0] if out.size == 1 else out
+
+    get_pixel_map.__name__ = name
+    return get_pixel_map
+
+
+glGetPixelMapfv = _get_pixel_map("f")
+glGetPixelMapuiv = _get_pixel_map("ui")
+glGetPixelMapusv = _get_pixel_map("us")
 
 
 def glCopyPixels(x, y, width, height, type):

@@ -9,6 +9,7 @@ import numpy as np
 from glemu import _enums as E
 from glemu.commands import enable as EN
 from glemu.commands import lighting as LI
+from glemu.commands import pixel_transfer as PT
 from glemu.commands import pixels as PX
 from glemu.commands import query as Q
 from glemu.commands.errors import GL_INVALID_ENUM, GL_INVALID_OPERATION, GL_INVALID_VALUE
@@ -139,6 +140,8 @@ def _read_pixels(ctx, x, y, w, h, fmt, gltype):
     if w < 0 or h < 0:
         raise GLErrorCode(GL_INVALID_VALUE, "negative size")
     f, t = int(fmt), int(gltype)
+    if f == int(E.GL_COLOR_INDEX) and t in _READ_TYPES:
+        raise GLErrorCode(GL_INVALID_OPERATION, "GL_COLOR_INDEX read in RGBA mode")
     if f not in _READ_FORMATS or t not in _READ_TYPES:
         raise GLErrorCode(GL_INVALID_ENUM, "format or type")
     fb = ctx.framebuffer
@@ -146,6 +149,10 @@ def _read_pixels(ctx, x, y, w, h, fmt, gltype):
         raise GLErrorCode(GL_INVALID_OPERATION, "no depth buffer")
     if f == int(E.GL_STENCIL_INDEX) and not fb.stencil:
         raise GLErrorCode(GL_INVALID_OPERATION, "no stencil buffer")
+    if f == int(E.GL_STENCIL_INDEX) and PT.stencil_active(ctx):
+        return _read_stencil_transferred(ctx, int(x), int(y), int(w), int(h), t)
+    if f == int(E.GL_DEPTH_COMPONENT) and PT.depth_active(ctx):
+        return _read_depth_transferred(ctx, int(x), int(y), int(w), int(h), t)
     if PX.transfer_active(ctx) and f not in (int(E.GL_DEPTH_COMPONENT),
                                              int(E.GL_STENCIL_INDEX)):
         return _read_transferred(ctx, int(x), int(y), int(w), int(h), f, t)
@@ -175,6 +182,35 @@ def _read_transferred(ctx, x, y, w, h, f, t):
     if t == int(E.GL_FLOAT):
         return np.ascontiguousarray(out, dtype=np.float32)
     return np.rint(out * np.float32(255.0)).astype(np.uint8)
+
+
+def _read_stencil_transferred(ctx, x, y, w, h, t):
+    """Stencil reads under index shift / offset or GL_MAP_STENCIL (section 4.3.2): the indices
+    transferred, then packed as integers masked to the type's width (floats as they are)."""
+    s = ctx.framebuffer.read(x, y, w, h, int(E.GL_STENCIL_INDEX), int(E.GL_UNSIGNED_INT),
+                             np.uint32, 1)
+    v = PT.stencil_transfer(ctx, s)
+    dt = np.dtype(_READ_TYPES[t])
+    if dt.kind == "f":
+        return v.astype(dt)
+    return (v & np.uint32((1 << (8 * dt.itemsize)) - 1)).astype(dt)
+
+
+def _read_depth_transferred(ctx, x, y, w, h, t):
+    """Depth reads under GL_DEPTH_SCALE / GL_DEPTH_BIAS (section 4.3.2): scaled, biased and
+    clamped to [0, 1], then converted as Mesa converts them (d * (2^n - 1),
+    rounded for unsigned shorts, truncated for bytes and ints)."""
+    d = ctx.framebuffer.read(x, y, w, h, int(E.GL_DEPTH_COMPONENT), int(E.GL_FLOAT),
+                             np.float32, 1)
+    d = PT.depth_transfer(ctx, d)
+    dt = np.dtype(_READ_TYPES[t])
+    if dt.kind == "f":
+        return d
+    if dt.kind != "u":
+        raise NotEmulatedError("glReadPixels", "GL_DEPTH_COMPONENT reads into signed types "
+                               "under glPixelTransfer depth scale / bias")
+    scaled = d.astype(np.float64) * float(np.iinfo(dt).max)
+    return (np.floor(scaled + 0.5) if dt.itemsize == 2 else np.trunc(scaled)).astype(dt)
 
 
 def _read_luminance(fb, x, y, w, h, f, t):

@@ -24,7 +24,7 @@ def _unpacked(ctx, width, height, fmt, gltype, pixels):
     ones glemu can read (the command then reports the error)."""
     if pixels is None:
         return None
-    if int(fmt) not in PX.COLOR_FORMATS or int(gltype) not in PX.TYPES:
+    if not PX.can_unpack(fmt, gltype):
         return None
     if width <= 0 or height <= 0:
         return None

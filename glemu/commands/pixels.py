@@ -18,6 +18,7 @@ from glemu import _enums as E
 from glemu.commands.errors import GL_OUT_OF_MEMORY, invalid_enum, invalid_operation, invalid_value
 from glemu.context import GLErrorCode
 from glemu.error import NotEmulatedError
+from glemu.commands import pixel_transfer as PT
 from glemu.render import feedback as FB
 from glemu.state.pixels import PixelStoreState
 
@@ -89,9 +90,10 @@ PACKED_TYPES = {int(getattr(E, n)) for n in (
 COLOR_FORMATS = {int(E.GL_RED): 1, int(E.GL_GREEN): 1, int(E.GL_BLUE): 1, int(E.GL_ALPHA): 1,
                  int(E.GL_RGB): 3, int(E.GL_BGR): 3, int(E.GL_RGBA): 4, int(E.GL_BGRA): 4,
                  int(E.GL_LUMINANCE): 1, int(E.GL_LUMINANCE_ALPHA): 2}
+GL_COLOR_INDEX = int(E.GL_COLOR_INDEX)
 #: Legal formats that are not colour formats (glemu does not emulate their pixel paths).
-OTHER_FORMATS = {int(E.GL_COLOR_INDEX): "GL_COLOR_INDEX", int(E.GL_STENCIL_INDEX):
-                 "GL_STENCIL_INDEX", int(E.GL_DEPTH_COMPONENT): "GL_DEPTH_COMPONENT"}
+OTHER_FORMATS = {int(E.GL_STENCIL_INDEX): "GL_STENCIL_INDEX",
+                 int(E.GL_DEPTH_COMPONENT): "GL_DEPTH_COMPONENT"}
 GL_BITMAP = int(E.GL_BITMAP)
 
 
@@ -99,18 +101,25 @@ def check_format_type(fmt: int, gltype: int, what: str) -> None:
     """Section 3.6.4 and Mesa's checks: unknown enums are INVALID_ENUM; a format the packed
     type does not fit, or GL_BITMAP with a colour format, INVALID_OPERATION."""
     f, t = int(fmt), int(gltype)
-    if f not in COLOR_FORMATS and f not in OTHER_FORMATS:
+    if f not in COLOR_FORMATS and f not in OTHER_FORMATS and f != GL_COLOR_INDEX:
         raise invalid_enum(f"{what} format 0x{f:X}")
     if t not in TYPES and t not in PACKED_TYPES and t != GL_BITMAP:
         raise invalid_enum(f"{what} type 0x{t:X}")
-    if t == GL_BITMAP:
-        if f not in (int(E.GL_COLOR_INDEX), int(E.GL_STENCIL_INDEX)):
-            raise invalid_enum(f"{what}: GL_BITMAP with a colour format")
-        raise NotEmulatedError(f"{what}(GL_BITMAP)")
+    if t == GL_BITMAP and f not in (GL_COLOR_INDEX, int(E.GL_STENCIL_INDEX)):
+        raise invalid_enum(f"{what}: GL_BITMAP with a colour format")
     if t in PACKED_TYPES:
         raise NotEmulatedError(f"{what} with packed pixel type 0x{t:X}")
     if f in OTHER_FORMATS:
         raise NotEmulatedError(f"{what}({OTHER_FORMATS[f]})")
+
+
+def can_unpack(fmt: int, gltype: int) -> bool:
+    """Whether :func:`unpack` reads this format and type (colour formats and colour indices of
+    the unpacked types, colour indices of GL_BITMAP)."""
+    f, t = int(fmt), int(gltype)
+    if f == GL_COLOR_INDEX:
+        return t in TYPES or t == GL_BITMAP
+    return f in COLOR_FORMATS and t in TYPES
 
 
 def _raw_bytes(data, dtype) -> np.ndarray:
@@ -127,12 +136,15 @@ def _raw_bytes(data, dtype) -> np.ndarray:
 def unpack(ctx, width: int, height: int, fmt: int, gltype: int, data) -> np.ndarray | None:
     """Client image -> (height, width, components) array of the type's element type, first row
     first, read as GL reads it under the current unpack modes (alignment, row length, skips,
-    byte swapping).  ``None`` stays None (no data)."""
+    byte swapping).  ``None`` stays None (no data).  Colour indices have one component;
+    GL_BITMAP indices come back as (height, width, 1) bool."""
     if data is None:
         return None
+    if int(gltype) == GL_BITMAP:
+        return unpack_bitmap(ctx, width, height, data)[..., None]
     ps = store(ctx)
     dtype = np.dtype(TYPES[int(gltype)])
-    comps = COLOR_FORMATS[int(fmt)]
+    comps = 1 if int(fmt) == GL_COLOR_INDEX else COLOR_FORMATS[int(fmt)]
     size = dtype.itemsize
     group = comps * size
     row_pixels = ps.unpack_row_length if ps.unpack_row_length > 0 else width
@@ -322,64 +334,25 @@ def bitmap(ctx, width, height, xorig, yorig, xmove, ymove, bits) -> None:
     cur.raster_position = (float(F32(rx) + F32(xmove)), float(F32(ry) + F32(ymove)), rz, rw)
 
 
-# -- pixel transfer (section 3.6.4, "Arithmetic on Components") ------------------------------------
-_SCALE_BIAS = {int(getattr(E, f"GL_{c}_{k}")): (k, i)
-               for i, c in enumerate(("RED", "GREEN", "BLUE", "ALPHA")) for k in ("SCALE", "BIAS")}
-#: The other glPixelTransfer parameters and their initial values: accepted at those values only.
-_TRANSFER_DEFAULTS = {int(E.GL_MAP_COLOR): 0.0, int(E.GL_MAP_STENCIL): 0.0,
-                      int(E.GL_INDEX_SHIFT): 0.0, int(E.GL_INDEX_OFFSET): 0.0,
-                      int(E.GL_DEPTH_SCALE): 1.0, int(E.GL_DEPTH_BIAS): 0.0}
-
-
-def pixel_transfer(ctx, pname, value) -> None:
-    """glPixelTransfer (section 3.6.4): the colour scales and biases (applied by glDrawPixels,
-    glCopyPixels, glReadPixels and glTexImage); the colour/stencil maps, index shift and offset
-    and the depth scale and bias only at their initial values (else NotEmulatedError)."""
-    p = int(pname)
-    px = ctx.state.pixel
-    if p in _SCALE_BIAS:
-        kind, i = _SCALE_BIAS[p]
-        attr = "scale" if kind == "SCALE" else "bias"
-        values = list(getattr(px, attr))
-        values[i] = float(F32(value))
-        setattr(px, attr, tuple(values))
-        return
-    if p not in _TRANSFER_DEFAULTS:
-        raise invalid_enum(f"glPixelTransfer parameter 0x{p:X}")
-    if float(value) != _TRANSFER_DEFAULTS[p]:
-        raise NotEmulatedError(f"glPixelTransfer(0x{p:X}, {value})",
-                               "glemu emulates the colour scales and biases only")
-
-
-def transfer_value(ctx, pname: int):
-    """glGet of a colour scale or bias, or None when ``pname`` is not one."""
-    hit = _SCALE_BIAS.get(int(pname))
-    if hit is None:
-        return None
-    kind, i = hit
-    return (ctx.state.pixel.scale if kind == "SCALE" else ctx.state.pixel.bias)[i]
-
-
-def transfer_active(ctx) -> bool:
-    px = ctx.state.pixel
-    return px.scale != (1.0, 1.0, 1.0, 1.0) or px.bias != (0.0, 0.0, 0.0, 0.0)
-
-
-def apply_transfer(ctx, rgba: np.ndarray, clamp: bool = True) -> np.ndarray:
-    """Scale and bias (float32, as Mesa) of RGBA colours (uint8 or float), then the final
-    clamp to [0, 1] (``clamp``): a float32 image.  Mesa applies them to all four components,
-    also to those the format lacked and unpacking filled in (alpha 1 of GL_RGB ...)."""
-    c = rgba.astype(F32) / F32(255.0) if rgba.dtype == np.uint8 else rgba.astype(F32)
-    px = ctx.state.pixel
-    out = (c * np.asarray(px.scale, F32) + np.asarray(px.bias, F32)).astype(F32)
-    return np.clip(out, F32(0.0), F32(1.0)).astype(F32) if clamp else out
+# -- pixel transfer (section 3.6.5; glemu.commands.pixel_transfer) ------------------------------
+pixel_transfer = PT.pixel_transfer
+transfer_value = PT.transfer_value
+transfer_active = PT.transfer_active
+apply_transfer = PT.apply_transfer
 
 
 def transferred_rgba(ctx, image: np.ndarray, fmt: int) -> np.ndarray:
     """An unpacked client image as RGBA floats after the pixel transfer operations (glTexImage,
-    glTexSubImage)."""
-    rgba = to_rgba(normalized(image), fmt)
-    return apply_transfer(ctx, rgba).astype(np.float64) if transfer_active(ctx) else rgba
+    glTexSubImage); colour indices through the colour index lookup (section 3.6.5)."""
+    if int(fmt) == GL_COLOR_INDEX:
+        return PT.index_to_rgba(ctx, image).astype(np.float64)
+    if not transfer_active(ctx):
+        return to_rgba(normalized(image), fmt)
+    if image.dtype == np.uint8:  # as Mesa converts bytes: times the single-precision 1/255
+        rgba = to_rgba(image.astype(F32) * (F32(1.0) / F32(255.0)), fmt)
+    else:
+        rgba = to_rgba(normalized(image), fmt)
+    return apply_transfer(ctx, rgba).astype(np.float64)
 
 
 def _iround(v: float) -> int:
@@ -387,9 +360,11 @@ def _iround(v: float) -> int:
 
 
 def draw_pixels(ctx, width, height, fmt, gltype, rgba) -> None:
-    """glDrawPixels (section 3.6.4) of colour data: the image's lower left corner at the raster
-    position rounded to the nearest integer (as Mesa does), each pixel a zoom_x x zoom_y
-    rectangle, the fragments coloured by the image and then treated as any fragment."""
+    """glDrawPixels (section 3.6.4) of colour data or colour indices: the image's lower left
+    corner at the raster position rounded to the nearest integer (as Mesa does), each pixel a
+    zoom_x x zoom_y rectangle, the fragments coloured by the image after the pixel transfer
+    operations (section 3.6.5; indices through the I_TO_R ... I_TO_A maps) and then treated
+    as any fragment.  ``rgba``: the unpacked colours (uint8 or float32 RGBA) or indices."""
     if int(width) < 0 or int(height) < 0:
         raise invalid_value("glDrawPixels width or height < 0")
     check_format_type(fmt, gltype, "glDrawPixels")
@@ -406,7 +381,9 @@ def draw_pixels(ctx, width, height, fmt, gltype, rgba) -> None:
         # GL_OUT_OF_MEMORY.
         raise GLErrorCode(GL_OUT_OF_MEMORY, "glDrawPixels without pixel data")
     rx, ry = cur.raster_position[:2]
-    if transfer_active(ctx):
+    if int(fmt) == GL_COLOR_INDEX:
+        rgba = np.clip(PT.index_to_rgba(ctx, rgba), F32(0.0), F32(1.0))
+    elif transfer_active(ctx):
         rgba = apply_transfer(ctx, rgba)
     ctx.renderer.pixels.draw_pixels(_iround(rx), _iround(ry), rgba)
 

@@ -200,14 +200,11 @@ def _getters() -> dict[int, Callable]:
         g[code] = lambda c, code=code: (PX.store_value(c, code),)
     add("GL_ZOOM_X", lambda c: (c.state.pixel.zoom_x,))
     add("GL_ZOOM_Y", lambda c: (c.state.pixel.zoom_y,))
-    for code in PX._SCALE_BIAS:
-        g[code] = lambda c, code=code: (PX.transfer_value(c, code),)
-    add("GL_MAP_COLOR", lambda c: (False,))
-    add("GL_MAP_STENCIL", lambda c: (False,))
-    add("GL_INDEX_SHIFT", lambda c: (0,))
-    add("GL_INDEX_OFFSET", lambda c: (0,))
-    add("GL_DEPTH_SCALE", lambda c: (1.0,))
-    add("GL_DEPTH_BIAS", lambda c: (0.0,))
+    from glemu.commands import pixel_transfer as PT
+
+    for code in PT.TRANSFER_PNAMES:  # glPixelTransfer modes, pixel map sizes
+        g[code] = lambda c, code=code: (PT.transfer_value(c, code),)
+    add("GL_MAX_PIXEL_MAP_TABLE", lambda c: (PT.MAX_PIXEL_MAP_TABLE,))
     # hints
     for name in ("GL_PERSPECTIVE_CORRECTION_HINT", "GL_POINT_SMOOTH_HINT", "GL_LINE_SMOOTH_HINT",
                  "GL_POLYGON_SMOOTH_HINT", "GL_FOG_HINT", "GL_GENERATE_MIPMAP_HINT",

@@ -22,7 +22,7 @@ from glemu.state.fragment import (
     StencilState,
 )
 from glemu.state.lighting import LightingState
-from glemu.state.pixels import PixelState
+from glemu.state.pixels import PixelMapState, PixelState
 from glemu.state.texture import TextureState
 from glemu.state.transform import TransformState
 
@@ -66,6 +66,7 @@ class GLState:
     fog: FogState = field(default_factory=FogState)
     texture: TextureState = field(default_factory=TextureState)
     pixel: PixelState = field(default_factory=PixelState)
+    pixel_maps: PixelMapState = field(default_factory=PixelMapState)
     hints: HintState = field(default_factory=HintState)
     lists: ListState = field(default_factory=ListState)
     accum: AccumState = field(default_factory=AccumState)
