@@ -365,8 +365,12 @@ def test_draw_pixels_each_map(diff, name, size):
     _assert_draws_as_cpu_lookup(diff, maps, {})
 
 
+FIMG = RNG.uniform(-0.2, 1.2, (6, 7, 4)).astype(np.float32)
+
+
 def _assert_draws_as_cpu_lookup(diff, maps, transfer):
-    """IMG drawn under ``maps`` (GL_MAP_COLOR on) and the ``transfer`` modes, against Mesa."""
+    """IMG (bytes) and FIMG (floats, zoomed) drawn under ``maps`` (GL_MAP_COLOR on) and the
+    ``transfer`` modes, against Mesa."""
     def setup(gl):
         for n, v in maps.items():
             _set_rgba_map(gl, n, v)
@@ -375,8 +379,9 @@ def _assert_draws_as_cpu_lookup(diff, maps, transfer):
             gl.glPixelTransferf(getattr(gl, p), v)
 
     c = compare_with_cpu_lookup(diff, setup, [
-        (3, 4, (1, 1), IMG, 16, 12, "GL_RGBA", "GL_UNSIGNED_BYTE")])
-    c.assert_close(max_pixels=0, min_drawn=150)
+        (3, 4, (1, 1), IMG, 16, 12, "GL_RGBA", "GL_UNSIGNED_BYTE"),
+        (30, 30, (2, 3), FIMG, 7, 6, "GL_RGBA", "GL_FLOAT")])
+    c.assert_close(max_pixels=0, min_drawn=300)
 
 
 @pytest.mark.parametrize("size", [2, 5, 256])

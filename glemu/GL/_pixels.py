@@ -122,8 +122,8 @@ def _rgba_image(ctx, w, h, fmt, gltype, pixels):
         # 8-bit data keep their exact values (the common case): RGBA8 texels.
         rgba = np.rint(PX.to_rgba(img.astype(np.float64) / 255.0, fmt) * 255.0)
         return rgba.astype(np.uint8)
-    # Section 3.6.4 "Final Conversion": colour components are clamped to [0, 1].
-    return np.clip(PX.to_rgba(PX.normalized(img), fmt), 0.0, 1.0).astype(np.float32)
+    # Clamped to [0, 1] when the command runs, after the pixel transfer operations.
+    return PX.to_rgba(PX.normalized(img), fmt).astype(np.float32)
 
 
 def glDrawPixels(width, height, format, type, pixels):

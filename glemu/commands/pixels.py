@@ -385,6 +385,8 @@ def draw_pixels(ctx, width, height, fmt, gltype, rgba) -> None:
         rgba = np.clip(PT.index_to_rgba(ctx, rgba), F32(0.0), F32(1.0))
     elif transfer_active(ctx):
         rgba = apply_transfer(ctx, rgba)
+    elif rgba.dtype != np.uint8:  # section 3.6.5, "Final Conversion": clamped to [0, 1]
+        rgba = np.clip(rgba, F32(0.0), F32(1.0))
     ctx.renderer.pixels.draw_pixels(_iround(rx), _iround(ry), rgba)
 
 
