@@ -397,8 +397,8 @@ def test_draw_pixels_maps_with_scale_bias(diff, size):
 @pytest.mark.parametrize("size", [1, 2, 256])
 def test_draw_pixels_red_green_lookup_as_mesa_draws(diff, size):
     """For maps of 1, 2 or 256 entries Mesa's own glDrawPixels (a 256-texel table on the GPU)
-    looks red and green up as the specification does (it writes 0 for blue and alpha: those
-    are masked here)."""
+    looks red and green up as the specification does (its blue and alpha are wrong:
+    test_draw_pixels_blue_alpha_lookup; masked here)."""
     maps = {n: random_map(size, 11 + i) for i, n in enumerate(RGBA_MAPS)}
 
     def scene(gl):
@@ -411,6 +411,26 @@ def test_draw_pixels_red_green_lookup_as_mesa_draws(diff, size):
         gl.glDrawPixels(16, 12, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, IMG)
 
     compare(diff, scene, clear=(0, 0, 0.5, 1)).assert_close(max_pixels=0, min_drawn=150)
+
+
+def test_draw_pixels_blue_alpha_lookup(diff):
+    """Deliberate difference: Mesa's glDrawPixels lookup gets blue and alpha wrong (not the
+    maps' entries); glemu looks them up as red and green (its result is Mesa's CPU lookup,
+    test_draw_pixels_each_map).  Here every entry is at least 0.2 (51)."""
+    def scene(gl):
+        ortho(gl)
+        for n in RGBA_MAPS:
+            _set_rgba_map(gl, n, np.linspace(0.2, 1, 256))
+        gl.glPixelTransferi(gl.GL_MAP_COLOR, 1)
+        gl.glRasterPos2i(0, 0)
+        gl.glDrawPixels(16, 12, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, IMG)
+
+    c = compare(diff, scene)
+    drawn_mesa, drawn_glemu = c.expected[-12:, :16], c.actual[-12:, :16]
+    assert (drawn_glemu[..., 2:] >= 50).all()
+    assert (drawn_mesa[..., 2:] < 50).sum() > 50
+    np.testing.assert_array_less(np.abs(drawn_mesa[..., :2].astype(int)
+                                        - drawn_glemu[..., :2].astype(int)), 2)
 
 
 def test_draw_pixels_lookup_rule_is_the_specification(diff):
@@ -476,6 +496,31 @@ def test_draw_pixels_color_index(diff, gltype, data, sizes):
     compare(diff, scene, clear=(0.2, 0.4, 0.6, 1.0)).assert_close(max_pixels=0, min_drawn=100)
 
 
+def test_draw_pixels_bitmap_rows_are_byte_aligned(diff):
+    """Deliberate difference: GL_BITMAP rows start on byte boundaries (then
+    GL_UNPACK_ALIGNMENT, section 3.6.4, as glBitmap's); Mesa's glDrawPixels of GL_BITMAP
+    colour indices runs the rows together when the width is not a multiple of 8.  glemu's
+    13-wide bitmap equals Mesa's drawing of its bits unpacked as byte indices."""
+    bits = RNG.integers(0, 256, (10, 2), dtype=np.uint8)
+    as_bytes = np.unpackbits(bits, axis=1)[:, :13].copy()
+
+    def scene(gl, data, gltype):
+        ortho(gl)
+        _index_maps(gl, (2, 2, 2, 1))
+        gl.glPixelMapfv(gl.GL_PIXEL_MAP_I_TO_A, 1, [1.0])
+        gl.glRasterPos2i(2, 3)
+        gl.glDrawPixels(13, 10, gl.GL_COLOR_INDEX, getattr(gl, gltype), data)
+        restore(gl)
+
+    expected = diff.mesa_frame(lambda gl: scene(gl, as_bytes, "GL_UNSIGNED_BYTE"))
+    actual = diff.glemu_frame(lambda gl: scene(gl, bits, "GL_BITMAP"))
+    from differential import Comparison
+
+    Comparison(expected, actual, 1).assert_close(max_pixels=0, min_drawn=100)
+    mesa_bitmap = diff.mesa_frame(lambda gl: scene(gl, bits.copy(), "GL_BITMAP"))
+    assert (mesa_bitmap != expected).any()
+
+
 def test_draw_pixels_color_index_in_display_list(diff):
     """The indices are captured at compile time, the maps read each time the list runs.
     Mesa's glDrawPixels caches the texture it made for the same client pointer and misses
@@ -506,6 +551,7 @@ def test_draw_pixels_color_index_in_display_list(diff):
     from differential import Comparison
 
     Comparison(expected, actual, 1).assert_close(max_pixels=0, min_drawn=200)
+    assert (diff.mesa_frame(lambda gl: scene(gl, True)) != expected).any()  # Mesa's cache
 
 
 def test_draw_pixels_color_index_shift_offset(diff):
@@ -662,7 +708,7 @@ def test_copy_pixels_and_copy_tex_image_through_maps(diff, size):
         gl.glPixelTransferi(gl.GL_MAP_COLOR, 1)
         gl.glPixelTransferf(gl.GL_BLUE_BIAS, 0.25)
         gl.glRasterPos2i(20, 0)
-        gl.glColorMask(1, 1, 0, 0)  # Mesa's glCopyPixels lookup writes 0 to blue and alpha
+        gl.glColorMask(1, 1, 0, 0)  # Mesa's glCopyPixels gets blue and alpha wrong
         gl.glCopyPixels(0, 0, 16, 12, gl.GL_COLOR)
         gl.glColorMask(1, 1, 1, 1)
         tex = gl.glGenTextures(1)
