@@ -22,6 +22,12 @@ uniform sampler2D u_texture0;
 uniform sampler2D u_pixels;
 uniform vec4 u_pixel_depth;
 in vec2 v_pixel_uv;
+#if PIXEL_RECT == 3
+// glDrawPixels / glCopyPixels of stencil indices (3), written one bit plane per draw:
+// u_pixels holds index / 255; fragments whose index lacks bit u_stencil_bit are discarded
+// (u_stencil_bit < 0: none are).
+uniform int u_stencil_bit;
+#endif
 #endif
 
 #ifdef POINT_SMOOTH
@@ -229,6 +235,10 @@ void main() {
     vec4 pixel = texelFetch(u_pixels, texel, 0);
 #if PIXEL_RECT == 1
     if (pixel.r < 0.5) discard;
+#elif PIXEL_RECT == 3
+    int index = int(pixel.r * 255.0 + 0.5);
+    if (u_stencil_bit >= 0 && ((index >> u_stencil_bit) & 1) == 0) discard;
+    primary = vec4(0.0);
 #else
     primary = pixel;
 #endif

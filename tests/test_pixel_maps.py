@@ -837,3 +837,169 @@ def test_off_by_one_lookup_is_detected(diff, monkeypatch):
         gl.glDrawPixels(13, 10, gl.GL_COLOR_INDEX, gl.GL_UNSIGNED_BYTE, CI_U8)
 
     assert compare(diff, ci_scene).differing > 100
+
+
+# -- stencil indices ----------------------------------------------------------------------------
+ST = RNG.integers(0, 256, (10, 13), dtype=np.uint8)
+
+
+def _stencil_frame(gl, got):
+    """The stencil buffer read back into ``got[gl]``, and made visible: a rectangle drawn
+    where stencil < 100."""
+    v = gl.glReadPixels(0, 0, 64, 64, gl.GL_STENCIL_INDEX, gl.GL_UNSIGNED_BYTE)
+    got[gl] = np.frombuffer(v, np.uint8).reshape(64, 64).copy()
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilFunc(gl.GL_LESS, 100, 0xFF)
+    gl.glColor3f(1, 0.5, 0.2)
+    gl.glRecti(0, 0, 64, 64)
+    gl.glDisable(gl.GL_STENCIL_TEST)
+
+
+def _stencil_draws(gl, data, gltype="GL_UNSIGNED_BYTE", w=13):
+    gl.glRasterPos2i(2, 3)
+    gl.glDrawPixels(w, 10, gl.GL_STENCIL_INDEX, getattr(gl, gltype), data)
+    gl.glStencilMask(0x3C)
+    gl.glPixelZoom(1.5, -2)
+    gl.glRasterPos2i(30, 60)
+    gl.glDrawPixels(w, 10, gl.GL_STENCIL_INDEX, getattr(gl, gltype), data)
+    gl.glStencilMask(0xFF)
+    gl.glPixelZoom(1, 1)
+
+
+def test_draw_and_copy_stencil(diff):
+    """glDrawPixels of GL_STENCIL_INDEX (also zoomed, under a stencil write mask) and
+    glCopyPixels(GL_STENCIL) under a scissor: the stencil buffer equals Mesa's, exactly."""
+    got = {}
+
+    def scene(gl):
+        ortho(gl)
+        gl.glClearStencil(7)
+        gl.glClear(gl.GL_STENCIL_BUFFER_BIT)
+        _stencil_draws(gl, ST)
+        gl.glEnable(gl.GL_SCISSOR_TEST)
+        gl.glScissor(0, 0, 50, 20)
+        gl.glRasterPos2i(40, 0)
+        gl.glCopyPixels(0, 0, 20, 20, gl.GL_STENCIL)
+        gl.glDisable(gl.GL_SCISSOR_TEST)
+        _stencil_frame(gl, got)
+
+    compare(diff, scene).assert_close(max_pixels=0, min_drawn=100)
+    np.testing.assert_array_equal(got[EG], got[PGL])
+    assert (got[PGL] != 7).sum() > 300
+
+
+@pytest.mark.parametrize("gltype,data", [
+    ("GL_UNSIGNED_SHORT", RNG.integers(0, 1000, (10, 13)).astype(np.uint16)),
+    ("GL_FLOAT", RNG.uniform(0, 300, (10, 13)).astype(np.float32)),
+    ("GL_INT", RNG.integers(-300, 300, (10, 13)).astype(np.int32))])
+def test_draw_stencil_types(diff, gltype, data):
+    """Other index types: floats truncated, values masked to the buffer's 8 bits."""
+    got = {}
+
+    def scene(gl):
+        ortho(gl)
+        _stencil_draws(gl, data, gltype)
+        _stencil_frame(gl, got)
+
+    compare(diff, scene).assert_close(max_pixels=0, min_drawn=30)
+    np.testing.assert_array_equal(got[EG], got[PGL])
+
+
+def _transferred_stencil(values, shift, offset, table):
+    """Section 3.6.5 for stencil indices, in numpy: shift, offset, then the S_TO_S table."""
+    v = values.astype(np.int64)
+    v = (v << shift) if shift >= 0 else (v >> -shift)
+    v = (v + offset) & 0xFFFFFFFF
+    if table is not None:
+        v = np.asarray(table)[v & (len(table) - 1)]
+    return (v & 0xFF).astype(np.uint8)
+
+
+@pytest.mark.parametrize("shift,offset,table", [
+    (1, 3, None), (-2, -1, None), (0, 0, list(range(100, 116))), (2, 1, [10, 20, 30, 300])])
+def test_draw_stencil_through_index_transfer(diff, shift, offset, table):
+    """Deliberate difference: GL_INDEX_SHIFT, GL_INDEX_OFFSET and GL_MAP_STENCIL's S_TO_S map
+    apply to stencil images (section 3.6.5), which Mesa's glDrawPixels ignores (its
+    glReadPixels applies them): glemu's stencil buffer equals Mesa's after drawing the
+    transferred indices, and glDrawPixels and glCopyPixels agree."""
+    got = {}
+    pre = _transferred_stencil(ST, shift, offset, table)
+
+    def transfer(gl):
+        gl.glPixelTransferi(gl.GL_INDEX_SHIFT, shift)
+        gl.glPixelTransferi(gl.GL_INDEX_OFFSET, offset)
+        if table is not None:
+            gl.glPixelMapuiv(gl.GL_PIXEL_MAP_S_TO_S, len(table), table)
+            gl.glPixelTransferi(gl.GL_MAP_STENCIL, 1)
+
+    def glemu_scene(gl):
+        ortho(gl)
+        transfer(gl)
+        _stencil_draws(gl, ST)
+        restore(gl)  # (glReadPixels of stencil would apply the transfer too)
+        _stencil_frame(gl, got)
+
+    def mesa_scene(gl):
+        ortho(gl)
+        _stencil_draws(gl, pre)
+        _stencil_frame(gl, got)
+        restore(gl)
+
+    expected = diff.mesa_frame(mesa_scene)
+    actual = diff.glemu_frame(glemu_scene)
+    np.testing.assert_array_equal(got[EG], got[PGL])
+    assert (np.abs(expected.astype(int) - actual.astype(int)) <= 1).all()
+    ignored = {}
+
+    def mesa_ignoring(gl):
+        ortho(gl)
+        transfer(gl)
+        _stencil_draws(gl, ST.copy())
+        restore(gl)
+        _stencil_frame(gl, ignored)
+
+    diff.mesa_frame(mesa_ignoring)
+    assert (ignored[PGL] != got[PGL]).any()
+
+
+def test_draw_stencil_bitmap_and_display_list():
+    """GL_BITMAP stencil images write indices 0 and 1 (Mesa reports the format / type pair
+    unsupported, endlessly: not compared); a display list keeps the indices and applies the
+    transfer modes of its execution.  Checked against the specification's values."""
+    import glemu
+
+    bits = RNG.integers(0, 256, (10, 2), dtype=np.uint8)
+    ctx = glemu.Context(64, 64)
+    try:
+        ortho(EG)
+        EG.glPixelStorei(EG.GL_UNPACK_ALIGNMENT, 1)
+        EG.glRasterPos2i(2, 3)
+        EG.glDrawPixels(13, 10, EG.GL_STENCIL_INDEX, EG.GL_BITMAP, bits)
+        lst = EG.glGenLists(1)
+        EG.glNewList(lst, EG.GL_COMPILE)
+        EG.glRasterPos2i(30, 3)
+        EG.glDrawPixels(13, 10, EG.GL_STENCIL_INDEX, EG.GL_UNSIGNED_BYTE, ST)
+        EG.glEndList()
+        EG.glPixelTransferi(EG.GL_INDEX_OFFSET, 5)
+        EG.glCallList(lst)
+        EG.glPixelTransferi(EG.GL_INDEX_OFFSET, 0)
+        v = np.asarray(EG.glReadPixels(0, 0, 64, 64, EG.GL_STENCIL_INDEX, EG.GL_UNSIGNED_INT))
+        v = v.reshape(64, 64)  # PyOpenGL's (width, height) shape of the bottom-up rows
+        np.testing.assert_array_equal(v[3:13, 2:15], np.unpackbits(bits, axis=1)[:, :13])
+        np.testing.assert_array_equal(v[3:13, 30:43], (ST.astype(np.int64) + 5) & 0xFF)
+    finally:
+        ctx.release()
+
+
+def test_draw_stencil_errors():
+    """No stencil buffer: GL_INVALID_OPERATION (as glReadPixels of stencil)."""
+    import glemu
+
+    ctx = glemu.Context(16, 16, stencil=False)
+    try:
+        EG.glRasterPos2i(0, 0)
+        with pytest.raises(GLError) as exc:
+            EG.glDrawPixels(2, 2, EG.GL_STENCIL_INDEX, EG.GL_UNSIGNED_BYTE, bytes(8))
+        assert exc.value.err == 0x502
+    finally:
+        ctx.release()

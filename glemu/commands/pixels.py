@@ -90,17 +90,21 @@ PACKED_TYPES = {int(getattr(E, n)) for n in (
 COLOR_FORMATS = {int(E.GL_RED): 1, int(E.GL_GREEN): 1, int(E.GL_BLUE): 1, int(E.GL_ALPHA): 1,
                  int(E.GL_RGB): 3, int(E.GL_BGR): 3, int(E.GL_RGBA): 4, int(E.GL_BGRA): 4,
                  int(E.GL_LUMINANCE): 1, int(E.GL_LUMINANCE_ALPHA): 2}
-GL_COLOR_INDEX = int(E.GL_COLOR_INDEX)
-#: Legal formats that are not colour formats (glemu does not emulate their pixel paths).
+GL_COLOR_INDEX, GL_STENCIL_INDEX = int(E.GL_COLOR_INDEX), int(E.GL_STENCIL_INDEX)
+INDEX_FORMATS = (GL_COLOR_INDEX, GL_STENCIL_INDEX)
+#: Legal formats that are not colour formats (emulated only where a command says so).
 OTHER_FORMATS = {int(E.GL_STENCIL_INDEX): "GL_STENCIL_INDEX",
                  int(E.GL_DEPTH_COMPONENT): "GL_DEPTH_COMPONENT"}
 GL_BITMAP = int(E.GL_BITMAP)
 
 
-def check_format_type(fmt: int, gltype: int, what: str) -> None:
+def check_format_type(fmt: int, gltype: int, what: str, stencil: bool = False) -> None:
     """Section 3.6.4 and Mesa's checks: unknown enums are INVALID_ENUM; a format the packed
-    type does not fit, or GL_BITMAP with a colour format, INVALID_OPERATION."""
+    type does not fit, or GL_BITMAP with a colour format, INVALID_OPERATION.  ``stencil``:
+    GL_STENCIL_INDEX is emulated for this command."""
     f, t = int(fmt), int(gltype)
+    if stencil and f == GL_STENCIL_INDEX and (t in TYPES or t == GL_BITMAP):
+        return
     if f not in COLOR_FORMATS and f not in OTHER_FORMATS and f != GL_COLOR_INDEX:
         raise invalid_enum(f"{what} format 0x{f:X}")
     if t not in TYPES and t not in PACKED_TYPES and t != GL_BITMAP:
@@ -117,7 +121,7 @@ def can_unpack(fmt: int, gltype: int) -> bool:
     """Whether :func:`unpack` reads this format and type (colour formats and colour indices of
     the unpacked types, colour indices of GL_BITMAP)."""
     f, t = int(fmt), int(gltype)
-    if f == GL_COLOR_INDEX:
+    if f in INDEX_FORMATS:
         return t in TYPES or t == GL_BITMAP
     return f in COLOR_FORMATS and t in TYPES
 
@@ -144,7 +148,7 @@ def unpack(ctx, width: int, height: int, fmt: int, gltype: int, data) -> np.ndar
         return unpack_bitmap(ctx, width, height, data)[..., None]
     ps = store(ctx)
     dtype = np.dtype(TYPES[int(gltype)])
-    comps = 1 if int(fmt) == GL_COLOR_INDEX else COLOR_FORMATS[int(fmt)]
+    comps = 1 if int(fmt) in INDEX_FORMATS else COLOR_FORMATS[int(fmt)]
     size = dtype.itemsize
     group = comps * size
     row_pixels = ps.unpack_row_length if ps.unpack_row_length > 0 else width
@@ -367,7 +371,9 @@ def draw_pixels(ctx, width, height, fmt, gltype, rgba) -> None:
     as any fragment.  ``rgba``: the unpacked colours (uint8 or float32 RGBA) or indices."""
     if int(width) < 0 or int(height) < 0:
         raise invalid_value("glDrawPixels width or height < 0")
-    check_format_type(fmt, gltype, "glDrawPixels")
+    check_format_type(fmt, gltype, "glDrawPixels", stencil=True)
+    if int(fmt) == GL_STENCIL_INDEX and not ctx.framebuffer.stencil:
+        raise invalid_operation("glDrawPixels(GL_STENCIL_INDEX) without a stencil buffer")
     cur = ctx.state.current
     sf = ctx.select_feedback
     if sf.mode != FB.GL_RENDER:  # section 5.3; GL_SELECT: no hit (as Mesa)
@@ -381,6 +387,9 @@ def draw_pixels(ctx, width, height, fmt, gltype, rgba) -> None:
         # GL_OUT_OF_MEMORY.
         raise GLErrorCode(GL_OUT_OF_MEMORY, "glDrawPixels without pixel data")
     rx, ry = cur.raster_position[:2]
+    if int(fmt) == GL_STENCIL_INDEX:
+        _draw_stencil(ctx, _iround(rx), _iround(ry), PT.index_values(rgba))
+        return
     if int(fmt) == GL_COLOR_INDEX:
         rgba = np.clip(PT.index_to_rgba(ctx, rgba), F32(0.0), F32(1.0))
     elif transfer_active(ctx):
@@ -390,6 +399,13 @@ def draw_pixels(ctx, width, height, fmt, gltype, rgba) -> None:
     ctx.renderer.pixels.draw_pixels(_iround(rx), _iround(ry), rgba)
 
 
+def _draw_stencil(ctx, x: int, y: int, indices: np.ndarray) -> None:
+    """Stencil indices after the index transfer (shift, offset, S_TO_S) written to the
+    stencil buffer (sections 3.6.5, 4.3.1), masked to its 8 bits."""
+    values = (PT.stencil_transfer(ctx, indices) & np.uint32(0xFF)).astype(np.uint8)
+    ctx.renderer.pixels.draw_stencil(x, y, values, ctx.state.stencil.write_mask & 0xFF)
+
+
 _COPY_TYPES = {int(E.GL_COLOR), int(E.GL_DEPTH), int(E.GL_STENCIL)}
 
 
@@ -397,7 +413,8 @@ def copy_pixels(ctx, x, y, width, height, gltype) -> None:
     """glCopyPixels (section 4.3.3) of colours: the read buffer's rectangle (x, y, width,
     height), read before anything is written, drawn as glDrawPixels of GL_RGBA would draw it
     at the raster position (pixel zoom, texturing, fog and the per-fragment operations apply).
-    Copies of depth or stencil values are not emulated (nor is glDrawPixels of them)."""
+    Stencil copies are drawn as glDrawPixels of GL_STENCIL_INDEX; depth copies are not
+    emulated (nor is glDrawPixels of depth values)."""
     t = int(gltype)
     if t not in _COPY_TYPES:
         raise invalid_enum(f"glCopyPixels type 0x{t:X}")
@@ -406,11 +423,17 @@ def copy_pixels(ctx, x, y, width, height, gltype) -> None:
     fb = ctx.framebuffer
     if (t == int(E.GL_DEPTH) and not fb.depth) or (t == int(E.GL_STENCIL) and not fb.stencil):
         raise invalid_operation("glCopyPixels: no such buffer")
-    if t != int(E.GL_COLOR):
-        raise NotEmulatedError("glCopyPixels(GL_DEPTH/GL_STENCIL)",
-                               "glemu copies colours only (glDrawPixels draws colours only)")
+    if t == int(E.GL_DEPTH):
+        raise NotEmulatedError("glCopyPixels(GL_DEPTH)",
+                               "glemu copies colours and stencil indices only")
     cur = ctx.state.current
     if not cur.raster_valid or int(width) == 0 or int(height) == 0:
+        return
+    if t == int(E.GL_STENCIL):
+        s = fb.read(int(x), int(y), int(width), int(height), GL_STENCIL_INDEX,
+                    int(E.GL_UNSIGNED_INT), np.uint32, 1)
+        rx, ry = cur.raster_position[:2]
+        _draw_stencil(ctx, _iround(rx), _iround(ry), s[..., 0])
         return
     rgba = fb.read(int(x), int(y), int(width), int(height), int(E.GL_RGBA),
                    int(E.GL_UNSIGNED_BYTE), np.uint8, 4)

@@ -26,7 +26,8 @@ import numpy as np
 from glemu.render.programs import ShaderCompileError, build_source
 from glemu.render.shader_key import ALPHA_CODES, FOG_CODES, SMOOTH, ShaderKey
 
-BITMAP, DRAW_PIXELS = 1, 2
+BITMAP, DRAW_PIXELS, STENCIL_PIXELS = 1, 2, 3
+GL_DEPTH_TEST, GL_STENCIL_TEST, GL_ALWAYS, GL_REPLACE = 0x0B71, 0x0B90, 0x0207, 0x1E01
 _BLOCKS = ("Transform", "Lighting", "Fragment")
 
 
@@ -64,11 +65,15 @@ class PixelRenderer:
 
     def _pixel_program(self, kind: int):
         st = self.renderer.state
-        tex_key, tex = self.renderer._texture_key()
-        key = ShaderKey(
-            shade=SMOOTH, texture=tex_key,
-            fog=FOG_CODES[st.fog.mode] if st.fog.enabled else 0,
-            alpha_func=ALPHA_CODES.get(st.color.alpha_func, 0) if st.color.alpha_test else 0)
+        if kind == STENCIL_PIXELS:  # stencil writes: no texturing, fog or alpha test
+            tex_key, tex = None, None
+            key = ShaderKey(shade=SMOOTH)
+        else:
+            tex_key, tex = self.renderer._texture_key()
+            key = ShaderKey(
+                shade=SMOOTH, texture=tex_key,
+                fog=FOG_CODES[st.fog.mode] if st.fog.enabled else 0,
+                alpha_func=ALPHA_CODES.get(st.color.alpha_func, 0) if st.color.alpha_test else 0)
         prog = self._programs.get((key, kind))
         if prog is None:
             defines = key.defines()
@@ -96,7 +101,10 @@ class PixelRenderer:
         return tex
 
     # -- drawing -------------------------------------------------------------------------------
-    def _draw(self, kind: int, x0: float, y0: float, w: int, h: int, zoom, image) -> None:
+    def _draw(self, kind: int, x0: float, y0: float, w: int, h: int, zoom, image,
+              passes=None) -> None:
+        """One pixel-rectangle draw, or, with ``passes``, one draw per (stencil bit, ref,
+        write mask) of a stencil write."""
         r = self.renderer
         st = r.state
         prog, tex = self._pixel_program(kind)
@@ -120,9 +128,25 @@ class PixelRenderer:
         vao = self._vaos.get(prog.glo)
         if vao is None:
             vao = self._vaos[prog.glo] = self.mgl.vertex_array(prog, [])
-        vao.render(moderngl.TRIANGLE_FAN, vertices=4)
-        r.draw_calls += 1
-        self.draws += 1
+        if passes is None:
+            vao.render(moderngl.TRIANGLE_FAN, vertices=4)
+            r.draw_calls += 1
+            self.draws += 1
+            return
+        raw = r.pipeline.raw
+        raw.glColorMask(0, 0, 0, 0)
+        raw.glDepthMask(0)
+        raw.glDisable(GL_DEPTH_TEST)
+        raw.glEnable(GL_STENCIL_TEST)
+        raw.glStencilOp(GL_REPLACE, GL_REPLACE, GL_REPLACE)
+        for bit, ref, mask in passes:
+            prog["u_stencil_bit"].value = bit
+            raw.glStencilFunc(GL_ALWAYS, ref, 0xFF)
+            raw.glStencilMask(mask)
+            vao.render(moderngl.TRIANGLE_FAN, vertices=4)
+            r.draw_calls += 1
+            self.draws += 1
+        r.pipeline.invalidate()
 
     def draw_bitmap(self, x0: int, y0: int, bits: np.ndarray) -> None:
         """``bits``: (h, w) bool, bottom row first; the lower left corner at window (x0, y0)."""
@@ -133,14 +157,29 @@ class PixelRenderer:
     def draw_pixels(self, x0: int, y0: int, rgba: np.ndarray) -> None:
         """``rgba``: (h, w, 4) uint8 or float32, bottom row first, drawn from window (x0, y0)
         with the current pixel zoom."""
-        h, w = rgba.shape[:2]
-        px = self.renderer.state.pixel
         image = self._image("rgba8" if rgba.dtype == np.uint8 else "rgba32f", rgba)
+        self._draw_zoomed(DRAW_PIXELS, x0, y0, rgba.shape[1], rgba.shape[0], image)
+
+    def draw_stencil(self, x0: int, y0: int, values: np.ndarray, write_mask: int) -> None:
+        """``values``: (h, w) uint8 stencil indices, bottom row first, written from window
+        (x0, y0) with the current pixel zoom where the scissor test passes, under the stencil
+        write mask (GL 2.1 section 4.3.1): the masked bits are cleared, then each bit plane
+        set where the indices have it."""
+        h, w = values.shape
+        image = self._image("bitmap", values.reshape(h, w, 1))
+        passes = [(-1, 0, write_mask)] + [
+            (b, 0xFF, write_mask & (1 << b)) for b in range(8)
+            if write_mask >> b & 1 and (values >> b & 1).any()]
+        self._draw_zoomed(STENCIL_PIXELS, x0, y0, w, h, image, passes)
+
+    def _draw_zoomed(self, kind: int, x0: int, y0: int, w: int, h: int, image,
+                     passes=None) -> None:
+        px = self.renderer.state.pixel
         # Mesa places the rectangle's far y edge at int(y + height * zoom_y).
         zy = np.float32(px.zoom_y)
         top = np.float32(y0) + np.float32(h) * zy
         y_shift = float(np.float32(int(top)) - top)
-        self._draw(DRAW_PIXELS, x0, y0 + y_shift, w, h, (px.zoom_x, px.zoom_y), image)
+        self._draw(kind, x0, y0 + y_shift, w, h, (px.zoom_x, px.zoom_y), image, passes)
 
     # -- the lit raster colour -----------------------------------------------------------------
     def lit_color(self, obj, normal, color) -> tuple:
