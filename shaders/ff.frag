@@ -22,6 +22,8 @@ uniform sampler2D u_texture0;
 uniform sampler2D u_pixels;
 uniform vec4 u_pixel_depth;
 in vec2 v_pixel_uv;
+// PIXEL_RECT 4: depth images (glDrawPixels, glCopyPixels): u_pixels holds the depths, the
+// colour is the raster colour.
 #if PIXEL_RECT == 3
 // glDrawPixels / glCopyPixels of stencil indices (3), written one bit plane per draw:
 // u_pixels holds index / 255; fragments whose index lacks bit u_stencil_bit are discarded
@@ -239,10 +241,14 @@ void main() {
     int index = int(pixel.r * 255.0 + 0.5);
     if (u_stencil_bit >= 0 && ((index >> u_stencil_bit) & 1) == 0) discard;
     primary = vec4(0.0);
-#else
+#elif PIXEL_RECT == 2
     primary = pixel;
 #endif
+#if PIXEL_RECT == 4
+    gl_FragDepth = pixel.r;
+#else
     gl_FragDepth = u_pixel_depth.x;
+#endif
 #endif
     vec4 color = primary;
 #ifdef TEXTURE_2D

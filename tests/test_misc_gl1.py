@@ -310,16 +310,6 @@ def test_copy_pixels_errors(diff):
         assert mesa != 0 and raising == mesa and recording == mesa
 
 
-def test_copy_pixels_of_depth_is_not_emulated(diff):
-    """(Stencil copies are emulated: tests/test_pixel_maps.py.)"""
-    import glemu.GL as G
-    from glemu.error import NotEmulatedError
-
-    diff.glemu.reset()
-    with pytest.raises(NotEmulatedError, match="glCopyPixels"):
-        G.glCopyPixels(0, 0, 4, 4, G.GL_DEPTH)
-
-
 # -- colour-index calls in RGBA mode (sections 2.7, 4.2.2, 4.2.3) ---------------------------
 def test_index_calls_keep_state_and_draw_nothing_different(diff):
     """glIndex, glClearIndex and glIndexMask change only the index state in RGBA mode: the

@@ -1003,3 +1003,106 @@ def test_draw_stencil_errors():
         assert exc.value.err == 0x502
     finally:
         ctx.release()
+
+
+# -- depth components --------------------------------------------------------------------------
+DEP = np.linspace(0.1, 0.9, 8 * 6).astype(np.float32).reshape(6, 8)
+DEP_US = (np.linspace(0.05, 0.95, 8 * 6) * 65535).astype(np.uint16).reshape(6, 8)
+
+
+def _depth_probe(gl, got):
+    """The depth buffer read back into ``got[gl]``; then a quad at window depth 0.425, drawn
+    where it is nearer, shows the depths in the frame."""
+    gl.glPixelTransferf(gl.GL_DEPTH_SCALE, 1.0)
+    gl.glPixelTransferf(gl.GL_DEPTH_BIAS, 0.0)
+    got[gl] = np.asarray(gl.glReadPixels(0, 0, 64, 64, gl.GL_DEPTH_COMPONENT,
+                                         gl.GL_FLOAT)).reshape(64, 64)
+    gl.glColor3f(1, 0, 0)
+    gl.glRecti(0, 0, 64, 64)  # z 0: window depth 0.5
+    gl.glColor3f(0, 0, 1)
+    gl.glBegin(gl.GL_QUADS)
+    for x, y in ((0, 0), (64, 0), (64, 64), (0, 64)):
+        gl.glVertex3f(x, y, 0.15)
+    gl.glEnd()
+
+
+def test_draw_and_copy_depth(diff):
+    """glDrawPixels of GL_DEPTH_COMPONENT (float data, scaled and biased, clamped; zoomed;
+    unsigned short data): fragments with the image's depths and the raster colour, through the
+    depth test; glCopyPixels(GL_DEPTH) without a transfer.  Depths as Mesa's within 2.5e-7
+    (four steps of the 24-bit depth buffer: copied depths pass through float conversions in a
+    different order; the frame's depth tests agree exactly)."""
+    got = {}
+
+    def scene(gl):
+        ortho(gl)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glColor3f(0.2, 0.8, 0.4)
+        gl.glRasterPos2i(2, 3)
+        gl.glDrawPixels(8, 6, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, DEP)
+        gl.glPixelTransferf(gl.GL_DEPTH_SCALE, 1.5)
+        gl.glPixelTransferf(gl.GL_DEPTH_BIAS, -0.2)
+        gl.glColor3f(0.9, 0.1, 0.7)
+        gl.glRasterPos2i(20, 3)
+        gl.glPixelZoom(1.5, 2)
+        # (a copy: Mesa's glDrawPixels cache would reuse the image of the first draw)
+        gl.glDrawPixels(8, 6, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, DEP.copy())
+        gl.glPixelZoom(1, 1)
+        gl.glPixelTransferf(gl.GL_DEPTH_SCALE, 1.0)
+        gl.glPixelTransferf(gl.GL_DEPTH_BIAS, 0.0)
+        gl.glRasterPos2i(40, 40)
+        gl.glPixelZoom(2, 1.5)
+        gl.glDrawPixels(8, 6, gl.GL_DEPTH_COMPONENT, gl.GL_UNSIGNED_SHORT, DEP_US)
+        gl.glPixelZoom(1, 1)
+        gl.glRasterPos2i(2, 30)
+        gl.glCopyPixels(0, 0, 30, 20, gl.GL_DEPTH)
+        _depth_probe(gl, got)
+
+    compare(diff, scene).assert_close(max_pixels=0, min_drawn=100)
+    np.testing.assert_allclose(got[EG], got[PGL], rtol=0, atol=2.5e-7)
+    assert (got[PGL] < 1).sum() > 200
+
+
+def test_copy_depth_through_scale_bias(diff):
+    """Deliberate difference: glCopyPixels(GL_DEPTH) applies GL_DEPTH_SCALE and GL_DEPTH_BIAS
+    (section 4.3.3: as glDrawPixels would), which Mesa's glCopyPixels ignores: glemu's copy
+    equals Mesa's glDrawPixels of the transferred depths."""
+    copy = True
+    got = {}
+    transferred = np.clip(DEP * np.float32(1.2) + np.float32(-0.1), 0, 1).astype(np.float32)
+
+    def glemu_scene(gl):
+        ortho(gl)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glRasterPos2i(2, 3)
+        gl.glDrawPixels(8, 6, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, DEP)
+        gl.glPixelTransferf(gl.GL_DEPTH_SCALE, 1.2)
+        gl.glPixelTransferf(gl.GL_DEPTH_BIAS, -0.1)
+        gl.glRasterPos2i(20, 30)
+        if copy:
+            gl.glCopyPixels(2, 3, 8, 6, gl.GL_DEPTH)
+        else:
+            gl.glPixelZoom(2, 1.5)
+            gl.glDrawPixels(8, 6, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, DEP.copy())
+        _depth_probe(gl, got)
+        restore(gl)
+
+    def mesa_scene(gl):
+        ortho(gl)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glRasterPos2i(2, 3)
+        gl.glDrawPixels(8, 6, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, DEP)
+        gl.glRasterPos2i(20, 30)
+        if not copy:
+            gl.glPixelZoom(2, 1.5)
+        gl.glDrawPixels(8, 6, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, transferred)
+        _depth_probe(gl, got)
+        restore(gl)
+
+    expected = diff.mesa_frame(mesa_scene)
+    actual = diff.glemu_frame(glemu_scene)
+    assert (np.abs(expected.astype(int) - actual.astype(int)) <= 1).all()
+    np.testing.assert_allclose(got[EG], got[PGL], rtol=0, atol=1e-6)
+    plain = {}
+    diff.mesa_frame(lambda gl: (glemu_scene(gl), plain.update(got)))
+    assert np.abs(plain[PGL][30:36, 20:28] - got[EG][30:36, 20:28]).max() > 0.01

@@ -110,14 +110,14 @@ def glBitmap(width, height, xorig, yorig, xmove, ymove, bitmap):
 
 def _rgba_image(ctx, w, h, fmt, gltype, pixels):
     """The client image unpacked now: RGBA colours, or the indices of GL_COLOR_INDEX and
-    GL_STENCIL_INDEX data (converted when the command runs, under the pixel transfer modes of
-    that time)."""
+    GL_STENCIL_INDEX data and the depths of GL_DEPTH_COMPONENT data (converted when the
+    command runs, under the pixel transfer modes of that time)."""
     if pixels is None or w <= 0 or h <= 0:
         return None
     if not PX.can_unpack(fmt, gltype):
         return None
     img = PX.unpack(ctx, w, h, fmt, gltype, pixels)
-    if int(fmt) in PX.INDEX_FORMATS:
+    if int(fmt) in PX.SINGLE_FORMATS:
         return img
     if img.dtype == np.uint8:
         # 8-bit data keep their exact values (the common case): RGBA8 texels.

@@ -1,6 +1,7 @@
 """Pixel storage, the raster position and pixel rectangles (GL 2.1 specification, sections
 2.13, 3.6, 3.7 and 4.3.3): glPixelStore, glRasterPos, glWindowPos, glPixelZoom, glBitmap,
-glDrawPixels, glCopyPixels.
+glDrawPixels and glCopyPixels of colours, colour indices, stencil indices and depths (the
+pixel transfer operations: glemu.commands.pixel_transfer).
 
 Client memory is unpacked here (section 3.6.1, honouring the unpack modes) into numpy arrays
 before a command is run or compiled into a display list, as GL unpacks it when the command is
@@ -91,19 +92,24 @@ COLOR_FORMATS = {int(E.GL_RED): 1, int(E.GL_GREEN): 1, int(E.GL_BLUE): 1, int(E.
                  int(E.GL_RGB): 3, int(E.GL_BGR): 3, int(E.GL_RGBA): 4, int(E.GL_BGRA): 4,
                  int(E.GL_LUMINANCE): 1, int(E.GL_LUMINANCE_ALPHA): 2}
 GL_COLOR_INDEX, GL_STENCIL_INDEX = int(E.GL_COLOR_INDEX), int(E.GL_STENCIL_INDEX)
+GL_DEPTH_COMPONENT = int(E.GL_DEPTH_COMPONENT)
 INDEX_FORMATS = (GL_COLOR_INDEX, GL_STENCIL_INDEX)
+#: Formats unpacked as one value per pixel and handed to the command unconverted.
+SINGLE_FORMATS = (GL_COLOR_INDEX, GL_STENCIL_INDEX, GL_DEPTH_COMPONENT)
 #: Legal formats that are not colour formats (emulated only where a command says so).
 OTHER_FORMATS = {int(E.GL_STENCIL_INDEX): "GL_STENCIL_INDEX",
                  int(E.GL_DEPTH_COMPONENT): "GL_DEPTH_COMPONENT"}
 GL_BITMAP = int(E.GL_BITMAP)
 
 
-def check_format_type(fmt: int, gltype: int, what: str, stencil: bool = False) -> None:
+def check_format_type(fmt: int, gltype: int, what: str, all_formats: bool = False) -> None:
     """Section 3.6.4 and Mesa's checks: unknown enums are INVALID_ENUM; a format the packed
-    type does not fit, or GL_BITMAP with a colour format, INVALID_OPERATION.  ``stencil``:
-    GL_STENCIL_INDEX is emulated for this command."""
+    type does not fit, or GL_BITMAP with a colour format, INVALID_OPERATION.
+    ``all_formats``: GL_STENCIL_INDEX and GL_DEPTH_COMPONENT are emulated for this command."""
     f, t = int(fmt), int(gltype)
-    if stencil and f == GL_STENCIL_INDEX and (t in TYPES or t == GL_BITMAP):
+    if all_formats and f == GL_STENCIL_INDEX and (t in TYPES or t == GL_BITMAP):
+        return
+    if all_formats and f == GL_DEPTH_COMPONENT and t in TYPES:
         return
     if f not in COLOR_FORMATS and f not in OTHER_FORMATS and f != GL_COLOR_INDEX:
         raise invalid_enum(f"{what} format 0x{f:X}")
@@ -123,7 +129,7 @@ def can_unpack(fmt: int, gltype: int) -> bool:
     f, t = int(fmt), int(gltype)
     if f in INDEX_FORMATS:
         return t in TYPES or t == GL_BITMAP
-    return f in COLOR_FORMATS and t in TYPES
+    return (f in COLOR_FORMATS or f == GL_DEPTH_COMPONENT) and t in TYPES
 
 
 def _raw_bytes(data, dtype) -> np.ndarray:
@@ -148,7 +154,7 @@ def unpack(ctx, width: int, height: int, fmt: int, gltype: int, data) -> np.ndar
         return unpack_bitmap(ctx, width, height, data)[..., None]
     ps = store(ctx)
     dtype = np.dtype(TYPES[int(gltype)])
-    comps = 1 if int(fmt) in INDEX_FORMATS else COLOR_FORMATS[int(fmt)]
+    comps = 1 if int(fmt) in SINGLE_FORMATS else COLOR_FORMATS[int(fmt)]
     size = dtype.itemsize
     group = comps * size
     row_pixels = ps.unpack_row_length if ps.unpack_row_length > 0 else width
@@ -371,9 +377,11 @@ def draw_pixels(ctx, width, height, fmt, gltype, rgba) -> None:
     as any fragment.  ``rgba``: the unpacked colours (uint8 or float32 RGBA) or indices."""
     if int(width) < 0 or int(height) < 0:
         raise invalid_value("glDrawPixels width or height < 0")
-    check_format_type(fmt, gltype, "glDrawPixels", stencil=True)
+    check_format_type(fmt, gltype, "glDrawPixels", all_formats=True)
     if int(fmt) == GL_STENCIL_INDEX and not ctx.framebuffer.stencil:
         raise invalid_operation("glDrawPixels(GL_STENCIL_INDEX) without a stencil buffer")
+    if int(fmt) == GL_DEPTH_COMPONENT and not ctx.framebuffer.depth:
+        raise invalid_operation("glDrawPixels(GL_DEPTH_COMPONENT) without a depth buffer")
     cur = ctx.state.current
     sf = ctx.select_feedback
     if sf.mode != FB.GL_RENDER:  # section 5.3; GL_SELECT: no hit (as Mesa)
@@ -389,6 +397,10 @@ def draw_pixels(ctx, width, height, fmt, gltype, rgba) -> None:
     rx, ry = cur.raster_position[:2]
     if int(fmt) == GL_STENCIL_INDEX:
         _draw_stencil(ctx, _iround(rx), _iround(ry), PT.index_values(rgba))
+        return
+    if int(fmt) == GL_DEPTH_COMPONENT:
+        depth = PT.depth_transfer(ctx, normalized(rgba)[..., 0])
+        ctx.renderer.pixels.draw_depth(_iround(rx), _iround(ry), depth)
         return
     if int(fmt) == GL_COLOR_INDEX:
         rgba = np.clip(PT.index_to_rgba(ctx, rgba), F32(0.0), F32(1.0))
@@ -413,8 +425,8 @@ def copy_pixels(ctx, x, y, width, height, gltype) -> None:
     """glCopyPixels (section 4.3.3) of colours: the read buffer's rectangle (x, y, width,
     height), read before anything is written, drawn as glDrawPixels of GL_RGBA would draw it
     at the raster position (pixel zoom, texturing, fog and the per-fragment operations apply).
-    Stencil copies are drawn as glDrawPixels of GL_STENCIL_INDEX; depth copies are not
-    emulated (nor is glDrawPixels of depth values)."""
+    Stencil and depth copies are drawn as glDrawPixels of GL_STENCIL_INDEX and
+    GL_DEPTH_COMPONENT draws them (the transfer operations applied)."""
     t = int(gltype)
     if t not in _COPY_TYPES:
         raise invalid_enum(f"glCopyPixels type 0x{t:X}")
@@ -423,21 +435,19 @@ def copy_pixels(ctx, x, y, width, height, gltype) -> None:
     fb = ctx.framebuffer
     if (t == int(E.GL_DEPTH) and not fb.depth) or (t == int(E.GL_STENCIL) and not fb.stencil):
         raise invalid_operation("glCopyPixels: no such buffer")
-    if t == int(E.GL_DEPTH):
-        raise NotEmulatedError("glCopyPixels(GL_DEPTH)",
-                               "glemu copies colours and stencil indices only")
     cur = ctx.state.current
     if not cur.raster_valid or int(width) == 0 or int(height) == 0:
         return
-    if t == int(E.GL_STENCIL):
-        s = fb.read(int(x), int(y), int(width), int(height), GL_STENCIL_INDEX,
-                    int(E.GL_UNSIGNED_INT), np.uint32, 1)
-        rx, ry = cur.raster_position[:2]
-        _draw_stencil(ctx, _iround(rx), _iround(ry), s[..., 0])
-        return
-    rgba = fb.read(int(x), int(y), int(width), int(height), int(E.GL_RGBA),
-                   int(E.GL_UNSIGNED_BYTE), np.uint8, 4)
-    rx, ry = cur.raster_position[:2]
-    if transfer_active(ctx):
-        rgba = apply_transfer(ctx, rgba)
-    ctx.renderer.pixels.draw_pixels(_iround(rx), _iround(ry), rgba)
+    rx, ry = (_iround(c) for c in cur.raster_position[:2])
+    box = (int(x), int(y), int(width), int(height))
+    if t == int(E.GL_DEPTH):
+        d = fb.read(*box, GL_DEPTH_COMPONENT, int(E.GL_FLOAT), np.float32, 1)
+        ctx.renderer.pixels.draw_depth(rx, ry, PT.depth_transfer(ctx, d[..., 0]))
+    elif t == int(E.GL_STENCIL):
+        s = fb.read(*box, GL_STENCIL_INDEX, int(E.GL_UNSIGNED_INT), np.uint32, 1)
+        _draw_stencil(ctx, rx, ry, s[..., 0])
+    else:
+        rgba = fb.read(*box, int(E.GL_RGBA), int(E.GL_UNSIGNED_BYTE), np.uint8, 4)
+        if transfer_active(ctx):
+            rgba = apply_transfer(ctx, rgba)
+        ctx.renderer.pixels.draw_pixels(rx, ry, rgba)

@@ -26,7 +26,7 @@ import numpy as np
 from glemu.render.programs import ShaderCompileError, build_source
 from glemu.render.shader_key import ALPHA_CODES, FOG_CODES, SMOOTH, ShaderKey
 
-BITMAP, DRAW_PIXELS, STENCIL_PIXELS = 1, 2, 3
+BITMAP, DRAW_PIXELS, STENCIL_PIXELS, DEPTH_PIXELS = 1, 2, 3, 4
 GL_DEPTH_TEST, GL_STENCIL_TEST, GL_ALWAYS, GL_REPLACE = 0x0B71, 0x0B90, 0x0207, 0x1E01
 _BLOCKS = ("Transform", "Lighting", "Fragment")
 
@@ -171,6 +171,14 @@ class PixelRenderer:
             (b, 0xFF, write_mask & (1 << b)) for b in range(8)
             if write_mask >> b & 1 and (values >> b & 1).any()]
         self._draw_zoomed(STENCIL_PIXELS, x0, y0, w, h, image, passes)
+
+    def draw_depth(self, x0: int, y0: int, depth: np.ndarray) -> None:
+        """``depth``: (h, w) float32 window depths in [0, 1], bottom row first: fragments with
+        these depths and the raster colour and texture coordinates, drawn from window (x0, y0)
+        with the current pixel zoom (section 3.6.4)."""
+        h, w = depth.shape
+        image = self._image("depth32f", np.ascontiguousarray(depth, np.float32).reshape(h, w, 1))
+        self._draw_zoomed(DEPTH_PIXELS, x0, y0, w, h, image)
 
     def _draw_zoomed(self, kind: int, x0: int, y0: int, w: int, h: int, image,
                      passes=None) -> None:
