@@ -261,8 +261,8 @@ class Context:
         when it was specified (section 2.11), from a palette of matrices (shaders/ff.vert).
 
         Not while compiling a list, in selection / feedback mode, for the projection and
-        texture stacks, with line stipple or a polygon mode other than GL_FILL (their passes
-        work on window coordinates computed from one modelview), for batches above
+        texture stacks, with line stipple, polygon smooth or a polygon mode other than GL_FILL
+        (their passes work on window coordinates computed from one modelview), for batches above
         PALETTE_BATCH_MAX_VERTICES vertices, or with the palette full."""
         rec = RECORDER
         if not rec.open or self.state.transform.matrix_mode != GL_MODELVIEW:
@@ -272,11 +272,12 @@ class Context:
     def _batch_can_grow(self, rec) -> bool:
         """What a modelview command and compiled geometry both need to join the pending batch:
         not inside glBegin/glEnd, not compiling, no selection / feedback, no line stipple or
-        non-fill polygon mode, room in the batch and in its palette."""
+        non-fill polygon mode or polygon smooth, room in the batch and in its palette."""
         if rec.active or self.compiling is not None or self.renderer.capture is not None:
             return False
         st = self.state
-        if st.line.stipple or st.polygon.mode_front != GL_FILL or st.polygon.mode_back != GL_FILL:
+        p = st.polygon
+        if st.line.stipple or p.mode_front != GL_FILL or p.mode_back != GL_FILL or p.smooth:
             return False
         return (len(rec.verts) <= REC_STRIDE * PALETTE_BATCH_MAX_VERTICES
                 and len(rec.mv_events) + 2 <= self.renderer.palette_size)
@@ -348,9 +349,16 @@ class Context:
         lt = self.state.lighting
         # take() empties the recorder: read what its attribute calls leave current first.
         last = rec.last_normal(), rec.last_color(), rec.last_tex(), rec.last_edge()
-        vertices, materials, segments, mat_events, palette = rec.take(
-            lt.materials[0], lt.materials[1], quad_split=self.renderer.mesa_quad_split,
-            fill_normal=fill_normal, reset=False)
+        try:
+            vertices, materials, segments, mat_events, palette = rec.take(
+                lt.materials[0], lt.materials[1], quad_split=self.renderer.mesa_quad_split,
+                fill_normal=fill_normal, reset=False)
+        except (TypeError, ValueError):
+            # An argument that is not a number (PyOpenGL's ctypes conversion refuses it at the
+            # call; glemu records calls unconverted and finds it here): the batch is dropped
+            # and the current values stay those before it, so the context remains usable.
+            rec.reset()
+            raise
         # The renderer hands a large draw to the driver at once (FLUSH_MIN_VERTICES in
         # render/renderer.py): emptying the recorder's lists (a decref per recorded float)
         # only after the draw overlaps with llvmpipe rasterizing it.
@@ -382,8 +390,12 @@ class Context:
         has_geometry = bool(rec.runs)
         if has_geometry:
             # (no palette: modelview commands never join a batch while compiling)
-            vertices, materials, segments, events, _palette = rec.take(_NAN_MATERIAL,
-                                                                       _NAN_MATERIAL)
+            try:
+                vertices, materials, segments, events, _palette = rec.take(_NAN_MATERIAL,
+                                                                           _NAN_MATERIAL)
+            except (TypeError, ValueError):  # see _draw_batch
+                rec.reset()
+                raise
             builder.items.append(("geometry", self._make_geometry(vertices, materials, segments)))
             if events:
                 builder.items.append(("materials", events))
@@ -564,6 +576,42 @@ class Context:
 def current() -> Context:
     ctx = _current.ctx
     if ctx is None:
+        from glemu import config
+
+        if config.CALLS_WITHOUT_CONTEXT == "ignore":
+            return _limbo()
         raise NoContext("no current glemu context: create one with glemu.Context(...) or "
                         "glutCreateWindow")
     return ctx
+
+
+#: The context that absorbs GL calls made with none current under
+#: config.CALLS_WITHOUT_CONTEXT = "ignore": nothing it holds reaches a window.
+_LIMBO: list[Context] = []
+
+
+def _limbo() -> Context:
+    import sys
+
+    if not _LIMBO or _LIMBO[0]._released:
+        _LIMBO[:] = [Context(1, 1)]
+        frame, caller = sys._getframe(1), "a GL function"
+        while frame is not None:
+            if frame.f_code.co_name.startswith("gl"):
+                caller = frame.f_code.co_name
+                break
+            frame = frame.f_back
+        print(f"glemu: {caller} was called with no current GL context (before glutCreateWindow, "
+              "or after its window was destroyed); such calls have no effect, as in OpenGL",
+              file=sys.stderr)
+    ctx = _LIMBO[0]
+    _current.ctx = None  # Context() made it current; it must stay only the fallback
+    return ctx
+
+
+def release_limbo() -> None:
+    """Free the context that absorbed calls made with none current (end of ``glemu run``)."""
+    while _LIMBO:
+        ctx = _LIMBO.pop()
+        if not ctx._released:
+            ctx.release()
