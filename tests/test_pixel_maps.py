@@ -640,8 +640,8 @@ def _tex_image(gl, w, h):
 
 @pytest.mark.parametrize("size", [3, 5, 256])
 def test_tex_image_through_maps(diff, size):
-    """glTexImage2D, glTexSubImage2D and glTexImage1D apply scale, bias and the RGBA lookup
-    (section 3.8.1), with any map size (Mesa's texture path rounds as the specification)."""
+    """glTexImage2D and glTexSubImage2D apply scale, bias and the RGBA lookup (section
+    3.8.1), with any map size (Mesa's texture path rounds as the specification)."""
     maps = {n: random_map(size, 50 + i) for i, n in enumerate(RGBA_MAPS)}
     sub = RNG.integers(0, 256, (4, 5, 3), dtype=np.uint8)
     got = {}
@@ -664,6 +664,38 @@ def test_tex_image_through_maps(diff, size):
         gl.glDeleteTextures([tex])
 
     _assert_same_texture_and_frame(diff, scene, got)
+
+
+@pytest.mark.parametrize("size", [3, 256])
+def test_tex_image_1d_through_maps(diff, size):
+    """glTexImage1D and glTexSubImage1D of RGBA and colour-index rows (also GL_BITMAP ones)
+    through the maps."""
+    maps = {n: random_map(size, 60 + i) for i, n in enumerate(RGBA_MAPS)}
+    row = np.ascontiguousarray(IMG[0])
+    indices = np.ascontiguousarray(IMG[1, :, 0])
+
+    def run(gl):
+        tex = gl.glGenTextures(1)
+        gl.glBindTexture(gl.GL_TEXTURE_1D, tex)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        for n, v in maps.items():
+            _set_rgba_map(gl, n, v)
+        _index_maps(gl, (4, 256, 2, 8))
+        gl.glPixelTransferi(gl.GL_MAP_COLOR, 1)
+        gl.glPixelTransferf(gl.GL_RED_BIAS, 0.1)
+        gl.glTexImage1D(gl.GL_TEXTURE_1D, 0, gl.GL_RGBA, 16, 0, gl.GL_RGBA,
+                        gl.GL_UNSIGNED_BYTE, row)
+        gl.glPixelTransferi(gl.GL_INDEX_OFFSET, 3)
+        gl.glTexSubImage1D(gl.GL_TEXTURE_1D, 0, 4, 9, gl.GL_COLOR_INDEX, gl.GL_UNSIGNED_BYTE,
+                           indices[:9].copy())
+        gl.glTexSubImage1D(gl.GL_TEXTURE_1D, 0, 10, 6, gl.GL_COLOR_INDEX, gl.GL_BITMAP,
+                           np.array([0b10110100], np.uint8))
+        data = gl.glGetTexImage(gl.GL_TEXTURE_1D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+        gl.glDeleteTextures([tex])
+        return np.frombuffer(data, np.uint8).copy()
+
+    e, a = both(diff, run)
+    np.testing.assert_array_equal(a, e)
 
 
 @pytest.mark.parametrize("sizes", [(1, 2, 4, 256), (8, 256, 2, 1)])
