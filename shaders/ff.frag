@@ -32,6 +32,14 @@ const int TEX_1D[TEX_UNITS] = int[TEX_UNITS](TEX_1DS);
 uniform sampler2D u_pixels;
 uniform vec4 u_pixel_depth;
 in vec2 v_pixel_uv;
+// PIXEL_RECT 4: depth images (glDrawPixels, glCopyPixels): u_pixels holds the depths, the
+// colour is the raster colour.
+#if PIXEL_RECT == 3
+// glDrawPixels / glCopyPixels of stencil indices (3), written one bit plane per draw:
+// u_pixels holds index / 255; fragments whose index lacks bit u_stencil_bit are discarded
+// (u_stencil_bit < 0: none are).
+uniform int u_stencil_bit;
+#endif
 #endif
 
 #ifdef POINT_SMOOTH
@@ -299,10 +307,18 @@ void main() {
     vec4 pixel = texelFetch(u_pixels, texel, 0);
 #if PIXEL_RECT == 1
     if (pixel.r < 0.5) discard;
-#else
+#elif PIXEL_RECT == 3
+    int index = int(pixel.r * 255.0 + 0.5);
+    if (u_stencil_bit >= 0 && ((index >> u_stencil_bit) & 1) == 0) discard;
+    primary = vec4(0.0);
+#elif PIXEL_RECT == 2
     primary = pixel;
 #endif
+#if PIXEL_RECT == 4
+    gl_FragDepth = pixel.r;
+#else
     gl_FragDepth = u_pixel_depth.x;
+#endif
 #endif
     vec4 color = primary;
 #ifdef TEX_COMBINE
