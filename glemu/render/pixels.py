@@ -66,7 +66,7 @@ class PixelRenderer:
     def _pixel_program(self, kind: int):
         st = self.renderer.state
         if kind == STENCIL_PIXELS:  # stencil writes: no texturing, fog or alpha test
-            tex_key, tex = None, None
+            tex = ()
             key = ShaderKey(shade=SMOOTH)
         else:
             tex_key, tex = self.renderer._texture_key()
