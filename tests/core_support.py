@@ -107,6 +107,7 @@ def mesa_query(diff, fn):
             PGL.glLoadIdentity()
         PGL.glPopClientAttrib()
         PGL.glPopAttrib()
+        MR.initial_enables()
         assert PGL.glGetError() == 0
 
 

@@ -40,6 +40,23 @@ def _tell_pyopengl(what: str, context) -> None:
     getattr(dispatch, what)(context)
 
 
+#: The capabilities of GL_ENABLE_BIT glDisable-d after each isolated call.  Mesa 22.3's
+#: glPopAttrib(GL_ALL_ATTRIB_BITS) does not always restore them: after a nested
+#: glPushAttrib(GL_POLYGON_STIPPLE_BIT) / glPopAttrib, GL_POLYGON_STIPPLE stays enabled (and
+#: leaked into later tests' frames).  All are off initially but GL_DITHER and GL_MULTISAMPLE.
+_LEAKY_ENABLES = (
+    0x0B10, 0x0B20, 0x0B24, 0x0B41, 0x0B42, 0x0B44, 0x0B50, 0x0B57, 0x0B60, 0x0B71, 0x0B90,
+    0x0BA1, 0x0BC0, 0x0BE2, 0x0BF1, 0x0BF2, 0x0C11, 0x0C60, 0x0C61, 0x0C62, 0x0C63, 0x0DE0, 0x0DE1, 0x0D80,
+    0x2A01, 0x2A02, 0x8037, 0x803A, 0x3000, 0x3001, 0x3002, 0x3003, 0x3004, 0x3005,
+    *range(0x4000, 0x4008))
+
+
+def initial_enables() -> None:
+    """Put the capabilities Mesa may fail to restore back to their initial (disabled) state."""
+    for cap in _LEAKY_ENABLES:
+        _raw.glDisable(cap)
+
+
 class MesaUnavailable(RuntimeError):
     """No EGL/OpenGL context could be made (no Mesa, wrong PyOpenGL platform, ...)."""
 
@@ -147,6 +164,7 @@ class MesaReference:
                 GL.glPopMatrix()
             GL.glPopClientAttrib()
             GL.glPopAttrib()
+            initial_enables()
             err = GL.glGetError()
             if err != GL.GL_NO_ERROR:
                 raise RuntimeError(f"GL error 0x{err:x} while drawing")
