@@ -853,6 +853,7 @@ def test_errors_as_mesa(diff, case):
         pass
     mesa = _mesa_error(fn)
     R13.glActiveTexture(PGL.GL_TEXTURE0)
+    R13.glMultiTexCoord4f(PGL.GL_TEXTURE1, 0.0, 0.0, 0.0, 1.0)
     diff.glemu.reset()
     ours = _glemu_error(fn)
     diff.glemu.reset()
