@@ -475,6 +475,29 @@ def test_display_list_inherits_unit1_coordinates(diff, mode):
     diff.compare(scene).assert_close(max_pixels=0, min_drawn=1500)
 
 
+def test_client_active_texture_is_not_compiled(diff):
+    """glClientActiveTexture inside glNewList runs at once and is not in the list (client
+    state, section 5.4); glActiveTexture is compiled and runs when the list is called."""
+    def fn(gl):
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, gl.GL_COMPILE)
+        gl.glClientActiveTexture(gl.GL_TEXTURE1)
+        gl.glActiveTexture(gl.GL_TEXTURE2)
+        gl.glEndList()
+        out = [int(gl.glGetIntegerv(gl.GL_CLIENT_ACTIVE_TEXTURE)),
+               int(gl.glGetIntegerv(gl.GL_ACTIVE_TEXTURE))]
+        gl.glClientActiveTexture(gl.GL_TEXTURE0)
+        gl.glCallList(lst)
+        out += [int(gl.glGetIntegerv(gl.GL_CLIENT_ACTIVE_TEXTURE)),
+                int(gl.glGetIntegerv(gl.GL_ACTIVE_TEXTURE))]
+        gl.glActiveTexture(gl.GL_TEXTURE0)
+        gl.glDeleteLists(lst, 1)
+        return out
+
+    t0 = int(PGL.GL_TEXTURE0)
+    assert glemu_query(diff, fn) == _on_mesa(diff, fn) == [t0 + 1, t0, t0, t0 + 2]
+
+
 def test_display_list_of_arrays_per_unit(diff):
     """glDrawArrays compiled into a list: each set's array dereferenced at compile time."""
     def scene(gl):
@@ -842,6 +865,7 @@ ERROR_CASES = {
     "multitexcoord_in_begin_is_legal": _in_begin(
         lambda gl: gl.glMultiTexCoord2f(PGL.GL_TEXTURE1, 0.5, 0.5)),
     "active_7_is_legal": lambda gl: gl.glActiveTexture(PGL.GL_TEXTURE0 + 7),
+    "client_active_in_begin": _in_begin(lambda gl: gl.glClientActiveTexture(PGL.GL_TEXTURE1)),
 }
 
 
@@ -854,6 +878,7 @@ def test_errors_as_mesa(diff, case):
     mesa = _mesa_error(fn)
     R13.glActiveTexture(PGL.GL_TEXTURE0)
     R13.glMultiTexCoord4f(PGL.GL_TEXTURE1, 0.0, 0.0, 0.0, 1.0)
+    R13.glClientActiveTexture(PGL.GL_TEXTURE0)
     diff.glemu.reset()
     ours = _glemu_error(fn)
     diff.glemu.reset()
