@@ -16,7 +16,6 @@ from OpenGL.raw.GL.VERSION import GL_1_3 as R13
 import glemu.GL as EG
 from glemu.error import GLError, NotEmulatedError
 from core_support import glemu_query, mesa_query
-from test_glut_shapes import glut  # noqa: F401 (freeglut on Mesa, a module fixture)
 from test_select_feedback import _assert_feedback, _records
 
 MODES = ["GL_MODULATE", "GL_DECAL", "GL_BLEND", "GL_REPLACE", "GL_ADD"]
@@ -551,20 +550,28 @@ def test_quadrics_with_several_units(diff, shape):
     diff.compare(scene).assert_close(max_pixels=0, min_drawn=500)
 
 
-@pytest.mark.oracle
-@pytest.mark.window
 @pytest.mark.parametrize("shape", ["glutSolidTeapot", "glutSolidCube", "glutSolidSphere"])
-def test_glut_shapes_with_several_units(diff, glut, shape):
-    """Against freeglut on Mesa (tests/test_glut_shapes.py's fixture)."""
+def test_glut_shapes_with_several_units(diff, shape):
+    """GLUT shapes drawn from glemu's shape cache (set 0's coordinates in the vertices, the
+    other units' current ones constant) give the bytes of the same primitives issued through
+    immediate mode (test_glu_quadrics.immediate_shapes), as freeglut issues them;
+    tests/test_glut_shapes.py compares those with freeglut on Mesa, and the quadric tests
+    above the cached path under several units with Mesa.  (No freeglut session here: its
+    module fixture set up and torn down between other modules' tests is best kept to one.)"""
+    from test_glu_quadrics import immediate_shapes
+
     from glemu import GLUT as EGLUT
 
     args = {"glutSolidSphere": (0.9, 16, 8)}.get(shape, (1.0,))
 
     def scene(gl, glu):
-        shapes = EGLUT if gl is EG else glut
-        _shape_scene(gl, glu, lambda: getattr(shapes, shape)(*args))
+        _shape_scene(gl, glu, lambda: getattr(EGLUT, shape)(*args))
 
-    diff.compare(scene).assert_close(max_pixels=0, min_drawn=500)
+    cached = diff.glemu_frame(scene)
+    with immediate_shapes():
+        immediate = diff.glemu_frame(scene)
+    assert (cached[..., 3] > 0).sum() > 500
+    assert np.array_equal(cached, immediate)
 
 
 def test_raster_position_coordinates_per_unit(diff):
@@ -976,3 +983,26 @@ def test_per_vertex_materials_with_two_units(diff):
         lit(EG, 8)
         EG.glFinish()
     diff.glemu.reset()
+
+
+def test_polygon_smooth_with_two_units(diff):
+    """GL_POLYGON_SMOOTH's widened triangles carry every set's coordinates
+    (shaders/blend_varyings.glsl).  Compared where the polygon covers whole pixels: at its
+    rim, textured antialiased polygons differ from Mesa's with one unit already (about 210
+    pixels here, as on main), which is not multitexture's doing."""
+    def scene(gl):
+        _ortho(gl)
+        _texture(gl, 0, "GL_RGB", 0)
+        _texture(gl, 1, "GL_RGB", 1, "GL_ADD")
+        gl.glEnable(gl.GL_POLYGON_SMOOTH)
+        gl.glEnable(gl.GL_BLEND)
+        gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+        gl.glRotatef(17.0, 0.0, 0.0, 1.0)
+        gl.glScalef(0.8, 0.8, 1.0)
+        _quad(gl, 2, colors=False)
+
+    c = diff.compare(scene)
+    inside = (c.expected[..., 3] == 255) & (c.actual[..., 3] == 255)
+    assert inside.sum() > 1500
+    differ = (np.abs(c.expected.astype(int) - c.actual.astype(int)) > 1).any(axis=2)
+    assert not (differ & inside).any()

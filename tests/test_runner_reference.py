@@ -4,7 +4,6 @@
 Skipped with the reason when Xvfb, freeglut or PyOpenGL's GLX platform is not available."""
 from __future__ import annotations
 
-import shutil
 import subprocess
 import sys
 
@@ -14,10 +13,10 @@ from glut_harness import (
     DEMOS,
     HERE,
     WRAPPER,
-    Xvfb,
     differing,
     glemu_run,
     load_png,
+    pyopengl_glut_xvfb,
     reference_frame,
 )
 
@@ -28,22 +27,7 @@ pytestmark = pytest.mark.oracle
 SCRIPTS = HERE / "glut_scripts"
 
 
-@pytest.fixture(scope="module")
-def xvfb():
-    if shutil.which("Xvfb") is None:
-        pytest.skip("Xvfb is not installed")
-    try:
-        server = Xvfb()
-    except RuntimeError as exc:
-        pytest.skip(str(exc))
-    probe = subprocess.run([sys.executable, "-c", "from OpenGL.GLUT import glutInit; "
-                            "glutInit(['x'])"], env=server.env(), capture_output=True,
-                           text=True, timeout=30)
-    if probe.returncode != 0:
-        server.close()
-        pytest.skip(f"PyOpenGL's GLUT (freeglut, GLX) does not start: {probe.stderr[-300:]}")
-    yield server
-    server.close()
+xvfb = pytest.fixture(scope="module", name="xvfb")(pyopengl_glut_xvfb)
 
 
 # --------------------------------------------------------------------------- demos
@@ -117,6 +101,25 @@ def test_many_small_objects_match_freeglut(xvfb, frames, monkeypatch):
     actual = run_script(str(script), frames=frames)
     assert differing(actual, expected) == 0
     assert len(draws) <= 16 * frames  # one draw per object would be ~75 a frame
+
+
+# Classic programs (Red Book examples as Python ports write them, NeHe lessons, course code,
+# PyOpenGL's array idioms), each unchanged: frame 1 on glemu against PyOpenGL + freeglut on
+# Mesa, to the pixel but for three measured ties: NeHe lesson 7, one pixel of its
+# GL_NEAREST-textured cube on a texel edge, where the texel chosen follows the last bit of the
+# interpolated coordinate (3 levels); clip.c, the end pixel of one wire-sphere line cut by a clip
+# plane, which Mesa's clipper and the driver's clip distances round to different pixels;
+# aargb.c, one pixel of an antialiased line whose coverage differs by 2 levels.
+CLASSICS = sorted((SCRIPTS / "classics").glob("*.py"))
+CLASSIC_TIES = {"nehe_lesson7": 1, "rb_clip_pick": 1, "rb_varray_blend": 1}
+
+
+@pytest.mark.parametrize("script", CLASSICS, ids=[p.stem for p in CLASSICS])
+def test_classic_program_matches_freeglut(xvfb, script):
+    expected = reference_frame(xvfb, script, 1)
+    actual = run_script(str(script), frames=1)
+    assert (expected != expected[0, 0]).any(axis=2).sum() > 2000  # the program drew
+    assert differing(actual, expected) <= CLASSIC_TIES.get(script.stem, 0)
 
 
 def test_cli_snapshot_matches_freeglut(xvfb, tmp_path):
