@@ -39,7 +39,7 @@ EXTENSIONS = (
     "GL_ARB_texture_env_add",          # GL_ADD texture environment (GL 1.3)
     "GL_EXT_texture_env_add",
     "GL_NV_texgen_reflection",         # GL_NORMAL_MAP / GL_REFLECTION_MAP texgen (GL 1.3)
-    "GL_ARB_multitexture",             # 8 texture units, glActiveTexture ... (GL 1.3)
+    "GL_ARB_multitexture",             # texture units, glMultiTexCoord* (GL 1.3)
 )
 
 __all__ = ["GL_LIGHT_MODEL_SPECULAR_VECTOR_GLEMU", "GL_HALFWAY_VECTOR_GLEMU",

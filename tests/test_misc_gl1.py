@@ -310,16 +310,6 @@ def test_copy_pixels_errors(diff):
         assert mesa != 0 and raising == mesa and recording == mesa
 
 
-def test_copy_pixels_of_depth_or_stencil_is_not_emulated(diff):
-    import glemu.GL as G
-    from glemu.error import NotEmulatedError
-
-    diff.glemu.reset()
-    for kind in (G.GL_DEPTH, G.GL_STENCIL):
-        with pytest.raises(NotEmulatedError, match="glCopyPixels"):
-            G.glCopyPixels(0, 0, 4, 4, kind)
-
-
 # -- colour-index calls in RGBA mode (sections 2.7, 4.2.2, 4.2.3) ---------------------------
 def test_index_calls_keep_state_and_draw_nothing_different(diff):
     """glIndex, glClearIndex and glIndexMask change only the index state in RGBA mode: the
@@ -474,7 +464,6 @@ def test_pixel_transfer_read_pixels(diff, fmt, gltype):
 
 def test_pixel_transfer_other_parameters(diff):
     import glemu.GL as G
-    from glemu.error import NotEmulatedError
 
     def defaults(gl):
         for name, value in (("GL_MAP_COLOR", 0), ("GL_INDEX_SHIFT", 0), ("GL_DEPTH_SCALE", 1),
@@ -487,5 +476,5 @@ def test_pixel_transfer_other_parameters(diff):
     mesa, raising, recording = error_codes(diff, lambda gl: gl.glPixelTransferf(gl.GL_RGBA, 1.0))
     assert mesa == raising == recording == 0x0500
     diff.glemu.reset()
-    with pytest.raises(NotEmulatedError, match="glPixelTransfer"):
-        G.glPixelTransferf(G.GL_DEPTH_SCALE, 2.0)
+    G.glPixelTransferf(G.GL_DEPTH_SCALE, 2.0)  # emulated since (tests/test_pixel_maps.py)
+    assert G.glGetFloatv(G.GL_DEPTH_SCALE) == 2.0

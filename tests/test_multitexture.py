@@ -16,6 +16,7 @@ from OpenGL.raw.GL.VERSION import GL_1_3 as R13
 import glemu.GL as EG
 from glemu.error import GLError, NotEmulatedError
 from core_support import glemu_query, mesa_query
+from test_glut_shapes import glut  # noqa: F401 (freeglut on Mesa, a module fixture)
 from test_select_feedback import _assert_feedback, _records
 
 MODES = ["GL_MODULATE", "GL_DECAL", "GL_BLEND", "GL_REPLACE", "GL_ADD"]
@@ -550,28 +551,20 @@ def test_quadrics_with_several_units(diff, shape):
     diff.compare(scene).assert_close(max_pixels=0, min_drawn=500)
 
 
+@pytest.mark.oracle
+@pytest.mark.window
 @pytest.mark.parametrize("shape", ["glutSolidTeapot", "glutSolidCube", "glutSolidSphere"])
-def test_glut_shapes_with_several_units(diff, shape):
-    """GLUT shapes drawn from glemu's shape cache (set 0's coordinates in the vertices, the
-    other units' current ones constant) give the bytes of the same primitives issued through
-    immediate mode (test_glu_quadrics.immediate_shapes), as freeglut issues them;
-    tests/test_glut_shapes.py compares those with freeglut on Mesa, and the quadric tests
-    above the cached path under several units with Mesa.  (No freeglut session here: its
-    module fixture set up and torn down between other modules' tests is best kept to one.)"""
-    from test_glu_quadrics import immediate_shapes
-
+def test_glut_shapes_with_several_units(diff, glut, shape):
+    """Against freeglut on Mesa (tests/test_glut_shapes.py's fixture)."""
     from glemu import GLUT as EGLUT
 
     args = {"glutSolidSphere": (0.9, 16, 8)}.get(shape, (1.0,))
 
     def scene(gl, glu):
-        _shape_scene(gl, glu, lambda: getattr(EGLUT, shape)(*args))
+        shapes = EGLUT if gl is EG else glut
+        _shape_scene(gl, glu, lambda: getattr(shapes, shape)(*args))
 
-    cached = diff.glemu_frame(scene)
-    with immediate_shapes():
-        immediate = diff.glemu_frame(scene)
-    assert (cached[..., 3] > 0).sum() > 500
-    assert np.array_equal(cached, immediate)
+    diff.compare(scene).assert_close(max_pixels=0, min_drawn=500)
 
 
 def test_raster_position_coordinates_per_unit(diff):
@@ -913,14 +906,6 @@ def test_units_past_the_maximum(diff):
         assert _glemu_error(fn) == int(EG.GL_INVALID_ENUM)
     assert EG.glGetIntegerv(EG.GL_ACTIVE_TEXTURE) == EG.GL_TEXTURE0
     assert np.ravel(EG.glGetFloatv(EG.GL_CURRENT_TEXTURE_COORDS)).tolist() == [0, 0, 0, 1]
-    diff.glemu.reset()
-
-
-def test_combine_still_not_emulated_on_every_unit(diff):
-    diff.glemu.reset()
-    EG.glActiveTexture(EG.GL_TEXTURE3)
-    with pytest.raises(NotEmulatedError):
-        EG.glTexEnvi(EG.GL_TEXTURE_ENV, EG.GL_TEXTURE_ENV_MODE, EG.GL_COMBINE)
     diff.glemu.reset()
 
 
