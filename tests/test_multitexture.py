@@ -475,6 +475,29 @@ def test_display_list_inherits_unit1_coordinates(diff, mode):
     diff.compare(scene).assert_close(max_pixels=0, min_drawn=1500)
 
 
+def test_client_active_texture_is_not_compiled(diff):
+    """glClientActiveTexture inside glNewList runs at once and is not in the list (client
+    state, section 5.4); glActiveTexture is compiled and runs when the list is called."""
+    def fn(gl):
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, gl.GL_COMPILE)
+        gl.glClientActiveTexture(gl.GL_TEXTURE1)
+        gl.glActiveTexture(gl.GL_TEXTURE2)
+        gl.glEndList()
+        out = [int(gl.glGetIntegerv(gl.GL_CLIENT_ACTIVE_TEXTURE)),
+               int(gl.glGetIntegerv(gl.GL_ACTIVE_TEXTURE))]
+        gl.glClientActiveTexture(gl.GL_TEXTURE0)
+        gl.glCallList(lst)
+        out += [int(gl.glGetIntegerv(gl.GL_CLIENT_ACTIVE_TEXTURE)),
+                int(gl.glGetIntegerv(gl.GL_ACTIVE_TEXTURE))]
+        gl.glActiveTexture(gl.GL_TEXTURE0)
+        gl.glDeleteLists(lst, 1)
+        return out
+
+    t0 = int(PGL.GL_TEXTURE0)
+    assert glemu_query(diff, fn) == _on_mesa(diff, fn) == [t0 + 1, t0, t0, t0 + 2]
+
+
 def test_display_list_of_arrays_per_unit(diff):
     """glDrawArrays compiled into a list: each set's array dereferenced at compile time."""
     def scene(gl):
@@ -842,6 +865,7 @@ ERROR_CASES = {
     "multitexcoord_in_begin_is_legal": _in_begin(
         lambda gl: gl.glMultiTexCoord2f(PGL.GL_TEXTURE1, 0.5, 0.5)),
     "active_7_is_legal": lambda gl: gl.glActiveTexture(PGL.GL_TEXTURE0 + 7),
+    "client_active_in_begin": _in_begin(lambda gl: gl.glClientActiveTexture(PGL.GL_TEXTURE1)),
 }
 
 
@@ -853,6 +877,8 @@ def test_errors_as_mesa(diff, case):
         pass
     mesa = _mesa_error(fn)
     R13.glActiveTexture(PGL.GL_TEXTURE0)
+    R13.glMultiTexCoord4f(PGL.GL_TEXTURE1, 0.0, 0.0, 0.0, 1.0)
+    R13.glClientActiveTexture(PGL.GL_TEXTURE0)
     diff.glemu.reset()
     ours = _glemu_error(fn)
     diff.glemu.reset()
@@ -942,3 +968,26 @@ def test_per_vertex_materials_with_two_units(diff):
         lit(EG, 8)
         EG.glFinish()
     diff.glemu.reset()
+
+
+def test_polygon_smooth_with_two_units(diff):
+    """GL_POLYGON_SMOOTH's widened triangles carry every set's coordinates
+    (shaders/blend_varyings.glsl).  Compared where the polygon covers whole pixels: at its
+    rim, textured antialiased polygons differ from Mesa's with one unit already (about 210
+    pixels here, as on main), which is not multitexture's doing."""
+    def scene(gl):
+        _ortho(gl)
+        _texture(gl, 0, "GL_RGB", 0)
+        _texture(gl, 1, "GL_RGB", 1, "GL_ADD")
+        gl.glEnable(gl.GL_POLYGON_SMOOTH)
+        gl.glEnable(gl.GL_BLEND)
+        gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+        gl.glRotatef(17.0, 0.0, 0.0, 1.0)
+        gl.glScalef(0.8, 0.8, 1.0)
+        _quad(gl, 2, colors=False)
+
+    c = diff.compare(scene)
+    inside = (c.expected[..., 3] == 255) & (c.actual[..., 3] == 255)
+    assert inside.sum() > 1500
+    differ = (np.abs(c.expected.astype(int) - c.actual.astype(int)) > 1).any(axis=2)
+    assert not (differ & inside).any()

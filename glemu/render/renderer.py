@@ -53,9 +53,11 @@ MAX_VERTEX_ATTRIBUTES = 16
 def _check_attributes(key: ShaderKey) -> None:
     """The program's vertex attributes must fit the 16 GL 3.3 guarantees: position, normal,
     colour, texture coordinate set 0, the other sets, per-vertex materials (10), an edge flag
-    (polygon modes) and a palette index."""
+    (polygon modes), a palette index, an edge flag and two outline neighbours
+    (GL_POLYGON_SMOOTH)."""
     n = 4 + max(len(key.texture) - 1, 0) + (10 if key.per_vertex_material else 0) + (
-        1 if key.poly_output else 0) + (1 if key.matrix_palette else 0)
+        1 if key.poly_output else 0) + (1 if key.matrix_palette else 0) + (
+        3 if key.polygon_smooth else 0)
     if n > MAX_VERTEX_ATTRIBUTES:
         raise NotEmulatedError(
             f"glMaterial between glBegin and glEnd with {len(key.texture)} texture units",
@@ -189,9 +191,9 @@ class Renderer:
                                   filled, stippled_lines, texgen)
             if palette:
                 key = replace(key, matrix_palette=True)
-            _check_attributes(key)
             if smooth_fill:
                 key = replace(key, polygon_smooth=True)
+            _check_attributes(key)
             self._keys[raw] = key
         return key, tex
 
