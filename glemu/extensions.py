@@ -40,6 +40,10 @@ EXTENSIONS = (
     "GL_EXT_texture_env_add",
     "GL_NV_texgen_reflection",         # GL_NORMAL_MAP / GL_REFLECTION_MAP texgen (GL 1.3)
     "GL_ARB_multitexture",             # texture units, glMultiTexCoord* (GL 1.3)
+    "GL_ARB_texture_env_combine",      # GL_COMBINE texture environments (GL 1.3)
+    "GL_EXT_texture_env_combine",
+    "GL_ARB_texture_env_dot3",         # GL_DOT3_RGB(A) combiner functions (GL 1.3)
+    "GL_ARB_texture_env_crossbar",     # GL_TEXTUREn combiner sources (GL 1.4)
 )
 
 __all__ = ["GL_LIGHT_MODEL_SPECULAR_VECTOR_GLEMU", "GL_HALFWAY_VECTOR_GLEMU",

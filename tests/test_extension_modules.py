@@ -405,6 +405,39 @@ TOKEN_USES["GL_ARB_multitexture"] = [
     ("glActiveTextureARB", ("GL_TEXTURE0_ARB",)),
     ("glClientActiveTextureARB", ("GL_TEXTURE0_ARB",))]
 UNCOMPARED = {"GL_ARB_multitexture": {f"GL_TEXTURE{i}_ARB" for i in range(2, 32)}}
+
+
+def _env(pname, value, query="?glGetTexEnviv", setter="glTexEnvi"):
+    return [(setter, ("GL_TEXTURE_ENV", pname, value)), (query, ("GL_TEXTURE_ENV", pname))]
+
+
+def _combine_uses(s: str) -> list:
+    """Every token of texture_env_combine (suffix ``s``): the mode, each function, source and
+    operand parameter set to a value of the extension's and read back, the RGB scale."""
+    uses = _env("GL_TEXTURE_ENV_MODE", f"GL_COMBINE{s}")
+    functions = ["GL_REPLACE", f"GL_ADD_SIGNED{s}", f"GL_INTERPOLATE{s}"]
+    if s == "_ARB":
+        functions.append("GL_SUBTRACT_ARB")
+    for pname in (f"GL_COMBINE_RGB{s}", f"GL_COMBINE_ALPHA{s}"):
+        for fn in functions:
+            uses += _env(pname, fn)
+    for i in range(3):
+        for kind in ("RGB", "ALPHA"):
+            for source in (f"GL_CONSTANT{s}", f"GL_PRIMARY_COLOR{s}", f"GL_PREVIOUS{s}"):
+                uses += _env(f"GL_SOURCE{i}_{kind}{s}", source)
+            uses += _env(f"GL_OPERAND{i}_{kind}{s}", "GL_ONE_MINUS_SRC_ALPHA")
+    uses += _env(f"GL_RGB_SCALE{s}", 4.0, "?glGetTexEnvfv", "glTexEnvf")
+    return uses
+
+
+TOKEN_USES["GL_ARB_texture_env_combine"] = _combine_uses("_ARB")
+TOKEN_USES["GL_EXT_texture_env_combine"] = _combine_uses("_EXT")
+TOKEN_USES["GL_ARB_texture_env_dot3"] = (
+    _env("GL_TEXTURE_ENV_MODE", "GL_COMBINE") + _env("GL_COMBINE_RGB", "GL_DOT3_RGB_ARB")
+    + _env("GL_COMBINE_RGB", "GL_DOT3_RGBA_ARB"))
+TOKEN_USES["GL_ARB_texture_env_crossbar"] = (  # no tokens of its own: GL_TEXTUREn as sources
+    _env("GL_TEXTURE_ENV_MODE", "GL_COMBINE") + _env("GL_SOURCE0_RGB", "GL_TEXTURE1")
+    + _env("GL_SOURCE2_ALPHA", "GL_TEXTURE0"))
 #: glemu's own extension: Mesa does not have it (tests/test_lighting_phong.py compares it with
 #: the lighting equation instead); here only that its tokens are accepted.
 GLEMU_ONLY = {"GL_WIN_phong_shading": [("glShadeModel", ("GL_PHONG_WIN",)),
