@@ -116,3 +116,59 @@ def test_colour_integer_queries_truncate_like_mesa(diff):
         return [[int(v) for v in np.asarray(g).reshape(-1)] for g in got]
 
     assert glemu_query(diff, fn) == mesa_query(diff, fn)
+
+
+def _rgb_rows(gl, width, height):
+    """A tightly packed numpy RGB image (rows of 3 * width bytes) uploaded under the default
+    GL_UNPACK_ALIGNMENT of 4, and read back."""
+    img = (np.arange(width * height * 3) % 251).astype(np.uint8).reshape(height, width, 3)
+    t = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, t)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, width, height, 0, gl.GL_RGB,
+                    gl.GL_UNSIGNED_BYTE, img)
+    out = gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE)
+    gl.glDeleteTextures([t])
+    return np.frombuffer(out, np.uint8) if isinstance(out, bytes) else np.asarray(out)
+
+
+@pytest.mark.parametrize("width, height", [(5, 3), (7, 9), (30, 2)])
+def test_unaligned_numpy_rows_shear_as_on_mesa(diff, width, height):
+    """Rows of a tightly packed RGB array whose length is not a multiple of 4 are read at the
+    aligned stride, as GL reads them (the classic sheared texture of a program that forgot
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1)); the array is shorter than GL reads, and the bytes
+    past its end - whatever memory follows it under Mesa - are zeros in glemu, so the
+    comparison leaves out the last row's pixels that reach them."""
+    ours = glemu_query(diff, lambda gl: _rgb_rows(gl, width, height))
+    mesa = mesa_query(diff, lambda gl: _rgb_rows(gl, width, height))
+    ours = np.asarray(ours).reshape(height, width, 3)
+    mesa = np.asarray(mesa).reshape(height, width, 3)
+    stride = -(-3 * width // 4) * 4
+    size = width * height * 3
+    inside = [max(0, min(width, (size - j * stride) // 3)) for j in range(height)]
+    assert sum(inside) < width * height  # GL reads past the array's end
+    for j, n in enumerate(inside):  # the pixels of each row wholly inside the array
+        assert (ours[j, :n] == mesa[j, :n]).all(), j
+    if height > 1 and stride != 3 * width:
+        assert ours[1, 0, 0] == stride % 251  # the second row starts at the aligned stride
+
+
+def test_glu_build_mipmaps_takes_an_unaligned_numpy_image(diff):
+    """gluBuild2DMipmaps of a 5x3 RGB numpy image (rows of 15 bytes, read at 16): success (0)
+    and the 4x4 level 0 libGLU scales it to, as on Mesa."""
+    import glemu.GLU as EGLU
+    from OpenGL import GLU as PGLU
+
+    def fn(gl):
+        glu = EGLU if gl.__name__.startswith("glemu") else PGLU
+        t = gl.glGenTextures(1)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, t)
+        img = np.zeros((3, 5, 3), np.uint8)
+        img[..., 0] = 200
+        r = glu.gluBuild2DMipmaps(gl.GL_TEXTURE_2D, gl.GL_RGB, 5, 3, gl.GL_RGB,
+                                  gl.GL_UNSIGNED_BYTE, img)
+        sizes = [int(gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_2D, 0, p))
+                 for p in (gl.GL_TEXTURE_WIDTH, gl.GL_TEXTURE_HEIGHT)]
+        gl.glDeleteTextures([t])
+        return int(r), sizes
+
+    assert glemu_query(diff, fn) == mesa_query(diff, fn) == (0, [4, 4])

@@ -148,7 +148,13 @@ def unpack(ctx, width: int, height: int, fmt: int, gltype: int, data) -> np.ndar
     """Client image -> (height, width, components) array of the type's element type, first row
     first, read as GL reads it under the current unpack modes (alignment, row length, skips,
     byte swapping).  ``None`` stays None (no data).  Colour indices have one component;
-    GL_BITMAP indices come back as (height, width, 1) bool."""
+    GL_BITMAP indices come back as (height, width, 1) bool.
+
+    Data shorter than the unpack modes make the image - typically a tightly packed numpy RGB
+    image whose rows are not a multiple of GL_UNPACK_ALIGNMENT's 4 bytes - is read as GL reads
+    it through PyOpenGL, which passes the array unchecked: rows at the aligned stride (the image
+    shears, as legacy programs that forgot glPixelStorei(GL_UNPACK_ALIGNMENT, 1) show it), and
+    the bytes past the array's end, which GL reads from whatever memory follows, as zero."""
     if data is None:
         return None
     if int(gltype) == GL_BITMAP:
@@ -167,8 +173,7 @@ def unpack(ctx, width: int, height: int, fmt: int, gltype: int, data) -> np.ndar
     raw = _raw_bytes(data, dtype)
     need = start + (height - 1) * row_bytes + width * group if width and height else 0
     if raw.size < need:
-        raise ValueError(f"the pixel data has {raw.size} bytes; {need} are needed for a "
-                         f"{width}x{height} image with these unpack modes")
+        raw = np.concatenate([raw, np.zeros(need - raw.size, dtype=np.uint8)])
     out = np.empty((height, width * group), dtype=np.uint8)
     for j in range(height):
         o = start + j * row_bytes
