@@ -66,6 +66,7 @@ from glemu.GLU._constants import (
     GLU_U_STEP,
     GLU_V_STEP,
 )
+from glemu.GLU._objects import live
 
 __all__ = ["GLUnurbs", "GLUnurbsObj", "gluBeginCurve", "gluBeginSurface", "gluBeginTrim",
            "gluDeleteNurbsRenderer", "gluEndCurve", "gluEndSurface", "gluEndTrim",
@@ -133,12 +134,7 @@ GLUnurbsObj = GLUnurbs
 
 
 def _live(nurb) -> GLUnurbs:
-    if not isinstance(nurb, GLUnurbs):
-        raise TypeError(f"expected a NURBS object from gluNewNurbsRenderer, got "
-                        f"{type(nurb).__name__}")
-    if nurb.deleted:
-        raise GLUError("the NURBS object was deleted (gluDeleteNurbsRenderer)")
-    return nurb
+    return live(nurb, GLUnurbs, "NURBS object", "gluNewNurbsRenderer", "gluDeleteNurbsRenderer")
 
 
 def gluNewNurbsRenderer() -> GLUnurbs:

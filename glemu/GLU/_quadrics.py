@@ -18,10 +18,10 @@ from __future__ import annotations
 
 from typing import Callable
 
-from glemu.error import GLUError
 from glemu.geometry import display_lists as DL
 from glemu.geometry import shape_cache
 from glemu.GLU._constants import GLU_ERROR, GLU_INVALID_ENUM
+from glemu.GLU._objects import live
 from glemu.shapes import quadrics as Q
 
 __all__ = ["GLUQuadric", "GLUquadric", "GLUquadricObj", "gluCylinder", "gluDeleteQuadric",
@@ -60,11 +60,7 @@ GLUquadric = GLUquadricObj = GLUQuadric
 
 
 def _live(quad) -> GLUQuadric:
-    if not isinstance(quad, GLUQuadric):
-        raise TypeError(f"expected a quadric from gluNewQuadric, got {type(quad).__name__}")
-    if quad.deleted:
-        raise GLUError("the quadric was deleted (gluDeleteQuadric)")
-    return quad
+    return live(quad, GLUQuadric, "quadric", "gluNewQuadric", "gluDeleteQuadric")
 
 
 def gluNewQuadric() -> GLUQuadric:

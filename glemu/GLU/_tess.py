@@ -43,9 +43,9 @@ from typing import Any, Callable
 
 import numpy as np
 
-from glemu.error import GLUError
 from glemu.GLU import _tess_region as TR
 from glemu.GLU import _tess_triangulate as TT
+from glemu.GLU._objects import live
 
 __all__ = ["GLUtesselator", "GLUtesselatorObj", "GLUtriangulatorObj", "gluBeginPolygon",
            "gluDeleteTess", "gluEndPolygon", "gluGetTessProperty", "gluNewTess",
@@ -361,11 +361,7 @@ GLUtesselatorObj = GLUtriangulatorObj = GLUtesselator
 
 
 def _live(tess) -> GLUtesselator:
-    if not isinstance(tess, GLUtesselator):
-        raise TypeError(f"expected a tessellator from gluNewTess, got {type(tess).__name__}")
-    if tess.deleted:
-        raise GLUError("the tessellator was deleted (gluDeleteTess)")
-    return tess
+    return live(tess, GLUtesselator, "tessellator", "gluNewTess", "gluDeleteTess")
 
 
 def gluNewTess() -> GLUtesselator:
