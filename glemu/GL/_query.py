@@ -148,6 +148,8 @@ def _read_pixels(ctx, x, y, w, h, fmt, gltype):
     f, t = int(fmt), int(gltype)
     if f == int(E.GL_COLOR_INDEX) and t in _READ_TYPES:
         raise GLErrorCode(GL_INVALID_OPERATION, "GL_COLOR_INDEX read in RGBA mode")
+    if f in _READ_FORMATS and t in PX.PACKED_TYPES:
+        raise NotEmulatedError(f"glReadPixels into packed type 0x{t:X}")
     if f not in _READ_FORMATS or t not in _READ_TYPES:
         raise GLErrorCode(GL_INVALID_ENUM, "format or type")
     fb = ctx.framebuffer

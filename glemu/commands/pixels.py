@@ -88,6 +88,43 @@ PACKED_TYPES = {int(getattr(E, n)) for n in (
     "GL_UNSIGNED_SHORT_5_6_5_REV", "GL_UNSIGNED_SHORT_4_4_4_4", "GL_UNSIGNED_SHORT_4_4_4_4_REV",
     "GL_UNSIGNED_SHORT_5_5_5_1", "GL_UNSIGNED_SHORT_1_5_5_5_REV", "GL_UNSIGNED_INT_8_8_8_8",
     "GL_UNSIGNED_INT_8_8_8_8_REV", "GL_UNSIGNED_INT_10_10_10_2", "GL_UNSIGNED_INT_2_10_10_10_REV")}
+#: Packed types (Tables 3.8 - 3.10): the element type holding one whole pixel and its fields'
+#: widths in bits, first component first.  A non-REV type packs the first component into the
+#: most significant bits, a _REV type into the least significant ones.
+PACKED_LAYOUTS = {
+    int(E.GL_UNSIGNED_BYTE_3_3_2): (np.uint8, (3, 3, 2), False),
+    int(E.GL_UNSIGNED_BYTE_2_3_3_REV): (np.uint8, (3, 3, 2), True),
+    int(E.GL_UNSIGNED_SHORT_5_6_5): (np.uint16, (5, 6, 5), False),
+    int(E.GL_UNSIGNED_SHORT_5_6_5_REV): (np.uint16, (5, 6, 5), True),
+    int(E.GL_UNSIGNED_SHORT_4_4_4_4): (np.uint16, (4, 4, 4, 4), False),
+    int(E.GL_UNSIGNED_SHORT_4_4_4_4_REV): (np.uint16, (4, 4, 4, 4), True),
+    int(E.GL_UNSIGNED_SHORT_5_5_5_1): (np.uint16, (5, 5, 5, 1), False),
+    int(E.GL_UNSIGNED_SHORT_1_5_5_5_REV): (np.uint16, (5, 5, 5, 1), True),
+    int(E.GL_UNSIGNED_INT_8_8_8_8): (np.uint32, (8, 8, 8, 8), False),
+    int(E.GL_UNSIGNED_INT_8_8_8_8_REV): (np.uint32, (8, 8, 8, 8), True),
+    int(E.GL_UNSIGNED_INT_10_10_10_2): (np.uint32, (10, 10, 10, 2), False),
+    int(E.GL_UNSIGNED_INT_2_10_10_10_REV): (np.uint32, (10, 10, 10, 2), True),
+}
+
+
+def unpack_fields(elements: np.ndarray, gltype: int) -> np.ndarray:
+    """Packed pixels (h, w) of ``gltype`` -> (h, w, n) float32 components in [0, 1], each field
+    c / (2^bits - 1), in the order of the format's components (section 3.6.4)."""
+    _dtype, widths, rev = PACKED_LAYOUTS[int(gltype)]
+    e = elements.astype(np.uint64)
+    total = sum(widths)
+    out = np.empty(e.shape + (len(widths),), dtype=np.float32)
+    shift = 0 if rev else total
+    for i, bits in enumerate(widths):
+        if not rev:
+            shift -= bits
+        out[..., i] = ((e >> np.uint64(shift)) & np.uint64((1 << bits) - 1)) / float(
+            (1 << bits) - 1)
+        if rev:
+            shift += bits
+    return out
+
+
 #: Colour formats (Table 3.6) -> number of components.
 COLOR_FORMATS = {int(E.GL_RED): 1, int(E.GL_GREEN): 1, int(E.GL_BLUE): 1, int(E.GL_ALPHA): 1,
                  int(E.GL_RGB): 3, int(E.GL_BGR): 3, int(E.GL_RGBA): 4, int(E.GL_BGRA): 4,
@@ -105,7 +142,7 @@ GL_BITMAP = int(E.GL_BITMAP)
 
 def check_format_type(fmt: int, gltype: int, what: str, all_formats: bool = False) -> None:
     """Section 3.6.4 and Mesa's checks: unknown enums are INVALID_ENUM; a format the packed
-    type does not fit, or GL_BITMAP with a colour format, INVALID_OPERATION.
+    type does not fit INVALID_OPERATION, GL_BITMAP with a colour format INVALID_ENUM.
     ``all_formats``: GL_STENCIL_INDEX and GL_DEPTH_COMPONENT are emulated for this command."""
     f, t = int(fmt), int(gltype)
     if all_formats and f == GL_STENCIL_INDEX and (t in TYPES or t == GL_BITMAP):
@@ -118,18 +155,26 @@ def check_format_type(fmt: int, gltype: int, what: str, all_formats: bool = Fals
         raise invalid_enum(f"{what} type 0x{t:X}")
     if t == GL_BITMAP and f not in (GL_COLOR_INDEX, int(E.GL_STENCIL_INDEX)):
         raise invalid_enum(f"{what}: GL_BITMAP with a colour format")
-    if t in PACKED_TYPES:
-        raise NotEmulatedError(f"{what} with packed pixel type 0x{t:X}")
+    if t in PACKED_TYPES and not can_unpack(f, t):
+        raise invalid_operation(f"{what}: packed type 0x{t:X} with format 0x{f:X}")
     if f in OTHER_FORMATS:
         raise NotEmulatedError(f"{what}({OTHER_FORMATS[f]})")
 
 
+#: The formats packed types go with (Table 3.5): RGB for the three-field types, RGBA / BGRA for
+#: the four-field ones.
+_PACKED_FORMATS = {3: {int(E.GL_RGB)}, 4: {int(E.GL_RGBA), int(E.GL_BGRA)}}
+
+
 def can_unpack(fmt: int, gltype: int) -> bool:
     """Whether :func:`unpack` reads this format and type (colour formats and colour indices of
-    the unpacked types, colour indices of GL_BITMAP)."""
+    the unpacked types, colour indices of GL_BITMAP, colour formats of the packed types their
+    fields fit)."""
     f, t = int(fmt), int(gltype)
     if f in INDEX_FORMATS:
         return t in TYPES or t == GL_BITMAP
+    if t in PACKED_TYPES:
+        return f in _PACKED_FORMATS[len(PACKED_LAYOUTS[t][1])]
     return (f in COLOR_FORMATS or f == GL_DEPTH_COMPONENT) and t in TYPES
 
 
@@ -160,8 +205,9 @@ def unpack(ctx, width: int, height: int, fmt: int, gltype: int, data) -> np.ndar
     if int(gltype) == GL_BITMAP:
         return unpack_bitmap(ctx, width, height, data)[..., None]
     ps = store(ctx)
-    dtype = np.dtype(TYPES[int(gltype)])
-    comps = 1 if int(fmt) in SINGLE_FORMATS else COLOR_FORMATS[int(fmt)]
+    packed = int(gltype) in PACKED_TYPES
+    dtype = np.dtype(PACKED_LAYOUTS[int(gltype)][0] if packed else TYPES[int(gltype)])
+    comps = 1 if int(fmt) in SINGLE_FORMATS or packed else COLOR_FORMATS[int(fmt)]
     size = dtype.itemsize
     group = comps * size
     row_pixels = ps.unpack_row_length if ps.unpack_row_length > 0 else width
@@ -181,6 +227,8 @@ def unpack(ctx, width: int, height: int, fmt: int, gltype: int, data) -> np.ndar
     img = out.view(dtype).reshape(height, width, comps)
     if ps.unpack_swap_bytes and size > 1:
         img = img.byteswap()
+    if packed:
+        return unpack_fields(img[..., 0], gltype)
     return img
 
 
