@@ -1,4 +1,5 @@
-"""Packed pixel types (GL 1.2, section 3.6.4, Tables 3.5 and 3.8 - 3.10) in image uploads:
+"""Packed pixel types (GL 1.2, section 3.6.4, Tables 3.5 and 3.8 - 3.10) in image uploads
+(and reads, section 4.3.2):
 each pixel one unsigned byte / short / int whose bit fields are the components, first
 component in the most significant bits (the _REV types: the least), each field c / (2^b - 1);
 three-field types with GL_RGB only, four-field ones with GL_RGBA / GL_BGRA (else
@@ -88,13 +89,41 @@ def test_packed_draw_pixels_and_textured_quad(diff, gltype, fmt):
     diff.compare(scene).assert_close(max_pixels=0, min_drawn=1000)
 
 
-def test_reads_into_packed_types_are_not_emulated(diff):
-    """glReadPixels into a packed type is legal GL (Mesa packs it) that glemu does not
-    emulate: NotEmulatedError naming it, no GL error recorded."""
-    import glemu.GL as EG
-    from glemu.error import NotEmulatedError
+_IMAGE = np.random.default_rng(3).integers(0, 256, (4, 4, 4)).astype(np.uint8)
 
-    diff.glemu.reset()
-    with pytest.raises(NotEmulatedError, match="glReadPixels into packed type"):
-        EG.glReadPixels(0, 0, 2, 2, EG.GL_RGB, EG.GL_UNSIGNED_SHORT_5_6_5)
-    assert EG.glGetError() == 0
+
+def _read(gl, gltype, fmt, what):
+    if what == "glReadPixels":
+        gl.glRasterPos2f(-1, -1)
+        gl.glDrawPixels(4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _IMAGE)
+        r = gl.glReadPixels(0, 0, 3, 2, getattr(gl, fmt), getattr(gl, gltype))
+    else:
+        t = gl.glGenTextures(1)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, t)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA,
+                        gl.GL_UNSIGNED_BYTE, _IMAGE)
+        r = gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, getattr(gl, fmt), getattr(gl, gltype))
+        gl.glDeleteTextures([t])
+    return type(r).__name__, r.shape, str(r.dtype), np.asarray(r).reshape(-1).tolist()
+
+
+@pytest.mark.parametrize("what", ["glReadPixels", "glGetTexImage"])
+@pytest.mark.parametrize("fmt", ["GL_RGB", "GL_RGBA", "GL_BGRA"])
+@pytest.mark.parametrize("gltype", TYPES)
+def test_packed_reads_like_mesa(diff, gltype, fmt, what):
+    """Reads into packed types: each 8-bit component rounded to a narrower field, or widened
+    to a 10-bit one by repeating its bits (as Mesa does); PyOpenGL's array shapes and types.
+    A format the type does not fit is GL_INVALID_OPERATION (Mesa's answer; PyOpenGL's wrapper
+    raises ValueError before calling it)."""
+    fits = (fmt == "GL_RGB") == ("3_3" in gltype or "5_6_5" in gltype)
+    if not fits:
+        import glemu.GL as EG
+        from glemu.error import GLError
+
+        diff.glemu.reset()
+        with pytest.raises(GLError) as info:
+            _read(EG, gltype, fmt, what)
+        assert int(info.value.err) == EG.GL_INVALID_OPERATION
+        return
+    assert glemu_query(diff, lambda gl: _read(gl, gltype, fmt, what)) == mesa_query(
+        diff, lambda gl: _read(gl, gltype, fmt, what))

@@ -149,7 +149,7 @@ def _read_pixels(ctx, x, y, w, h, fmt, gltype):
     if f == int(E.GL_COLOR_INDEX) and t in _READ_TYPES:
         raise GLErrorCode(GL_INVALID_OPERATION, "GL_COLOR_INDEX read in RGBA mode")
     if f in _READ_FORMATS and t in PX.PACKED_TYPES:
-        raise NotEmulatedError(f"glReadPixels into packed type 0x{t:X}")
+        return _read_packed(ctx, int(x), int(y), int(w), int(h), f, t)
     if f not in _READ_FORMATS or t not in _READ_TYPES:
         raise GLErrorCode(GL_INVALID_ENUM, "format or type")
     fb = ctx.framebuffer
@@ -169,6 +169,21 @@ def _read_pixels(ctx, x, y, w, h, fmt, gltype):
     return fb.read(int(x), int(y), int(w), int(h), f, t, _READ_TYPES[t], _READ_FORMATS[f])
 
 
+
+
+def _read_packed(ctx, x, y, w, h, f, t):
+    """glReadPixels into a packed type (section 4.3.2): the colours in the format's component
+    order, packed by their fields (GL_INVALID_OPERATION for a format the type does not fit)."""
+    from glemu.context import GLErrorCode
+
+    if not PX.can_unpack(f, t):
+        raise GLErrorCode(GL_INVALID_OPERATION, "a packed type with a format it does not fit")
+    if PX.transfer_active(ctx):
+        raise NotEmulatedError(f"glReadPixels into packed type 0x{t:X} with the pixel transfer")
+    rgba = ctx.framebuffer.read(x, y, w, h, int(E.GL_RGBA), int(E.GL_UNSIGNED_BYTE), np.uint8, 4)
+    if not ctx.framebuffer.alpha:
+        rgba[..., 3] = 255
+    return PX.pack_fields(rgba[..., PX.RGBA_COMPONENTS[f]], t)
 
 
 def _read_transferred(ctx, x, y, w, h, f, t):

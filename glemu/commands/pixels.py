@@ -125,6 +125,29 @@ def unpack_fields(elements: np.ndarray, gltype: int) -> np.ndarray:
     return out
 
 
+def pack_fields(components: np.ndarray, gltype: int) -> np.ndarray:
+    """(h, w, n) 8-bit components (the colour buffer's, a texture's), in the format's order ->
+    (h, w, 1) packed pixels of ``gltype`` (section 4.3.2), placed as :func:`unpack_fields`
+    reads them.  A field of fewer bits takes k (2^b - 1) / 255 rounded to the nearest; a wider
+    one (10 bits) repeats the 8 bits into the low ones, as Mesa widens them (k << 2 | k >> 6 -
+    within one step of the exact value, exact at 0 and 1)."""
+    dtype, widths, rev = PACKED_LAYOUTS[int(gltype)]
+    k = np.asarray(components).astype(np.uint64)
+    out = np.zeros(k.shape[:2], dtype=np.uint64)
+    shift = 0 if rev else sum(widths)
+    for i, bits in enumerate(widths):
+        if not rev:
+            shift -= bits
+        if bits > 8:
+            field = (k[..., i] << np.uint64(bits - 8)) | (k[..., i] >> np.uint64(16 - bits))
+        else:
+            field = (k[..., i] * ((1 << bits) - 1) * 2 + 255) // 510  # round(k (2^b-1) / 255)
+        out |= field << np.uint64(shift)
+        if rev:
+            shift += bits
+    return out.astype(dtype)[..., None]
+
+
 #: Colour formats (Table 3.6) -> number of components.
 COLOR_FORMATS = {int(E.GL_RED): 1, int(E.GL_GREEN): 1, int(E.GL_BLUE): 1, int(E.GL_ALPHA): 1,
                  int(E.GL_RGB): 3, int(E.GL_BGR): 3, int(E.GL_RGBA): 4, int(E.GL_BGRA): 4,

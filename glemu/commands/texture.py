@@ -433,8 +433,11 @@ def get_tex_image(ctx, target, level, fmt, gltype) -> np.ndarray | None:
         if f in (int(E.GL_DEPTH_COMPONENT), int(E.GL_STENCIL_INDEX), int(E.GL_COLOR_INDEX)):
             raise invalid_operation(f"glGetTexImage format 0x{f:X} of a colour texture")
         raise invalid_enum(f"glGetTexImage format 0x{f:X}")
-    if ty not in _GET_TYPES:
-        if ty in PX.TYPES or ty in PX.PACKED_TYPES:
+    packed = ty in PX.PACKED_TYPES
+    if packed and not PX.can_unpack(f, ty):
+        raise invalid_operation(f"glGetTexImage: packed type 0x{ty:X} with format 0x{f:X}")
+    if ty not in _GET_TYPES and not packed:
+        if ty in PX.TYPES:
             raise NotEmulatedError(f"glGetTexImage of type 0x{ty:X}",
                                    "GL_UNSIGNED_BYTE, _SHORT, _INT and GL_FLOAT are emulated")
         raise invalid_enum(f"glGetTexImage type 0x{ty:X}")
@@ -453,6 +456,8 @@ def get_tex_image(ctx, target, level, fmt, gltype) -> np.ndarray | None:
     if img.base == INTENSITY:
         rebased[..., 3] = 255
     data = rebased[..., _GET_COMPONENTS[f]]
+    if packed:
+        return PX.pack_fields(data, ty)
     dtype, factor = _GET_TYPES[ty]
     if factor is None:
         # Mesa multiplies by the float reciprocal (not a correctly rounded division)
