@@ -249,11 +249,13 @@ _GET_IMG = np.array([[[10, 100, 200, 250], [0, 255, 128, 1], [9, 8, 7, 6]],
                                       "GL_ALPHA", "GL_INTENSITY"])
 def test_get_tex_image_matches_mesa(diff, internal):
     """glGetTexImage (section 6.1.4) of each base format, read back in every colour format and
-    the unsigned-byte, -short, -int and float types, 2D and 1D, with PyOpenGL's return types
-    and shapes (bytes for unsigned bytes, arrays (width[, height][, components]) else)."""
+    the unsigned and signed byte, short and int types and float, 2D and 1D, with PyOpenGL's
+    return types and shapes (bytes for unsigned bytes, arrays (width[, height][, components])
+    else)."""
     formats = ("GL_RGBA", "GL_RGB", "GL_BGRA", "GL_BGR", "GL_RED", "GL_GREEN", "GL_BLUE",
                "GL_ALPHA", "GL_LUMINANCE", "GL_LUMINANCE_ALPHA")
-    types = ("GL_UNSIGNED_BYTE", "GL_UNSIGNED_SHORT", "GL_UNSIGNED_INT", "GL_FLOAT")
+    types = ("GL_UNSIGNED_BYTE", "GL_UNSIGNED_SHORT", "GL_UNSIGNED_INT", "GL_FLOAT", "GL_BYTE",
+             "GL_SHORT", "GL_INT")
 
     def read_all(gl):
         out = []  # (format, type, data)

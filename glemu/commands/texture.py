@@ -412,6 +412,8 @@ _GET_COMPONENTS = {**PX.RGBA_COMPONENTS,
 #: unsigned types: the 8-bit texel times the factor that maps 255 to the type's maximum
 _GET_TYPES = {int(E.GL_UNSIGNED_BYTE): (np.uint8, 1), int(E.GL_UNSIGNED_SHORT): (np.uint16, 257),
               int(E.GL_UNSIGNED_INT): (np.uint32, 16843009), int(E.GL_FLOAT): (np.float32, None)}
+#: Signed types (Table 4.7): c = k / 255 to round(c (2^(b-1) - 1)), as Mesa converts them.
+_GET_SIGNED = {int(E.GL_BYTE): np.int8, int(E.GL_SHORT): np.int16, int(E.GL_INT): np.int32}
 
 
 def get_tex_image(ctx, target, level, fmt, gltype) -> np.ndarray | None:
@@ -436,10 +438,7 @@ def get_tex_image(ctx, target, level, fmt, gltype) -> np.ndarray | None:
     packed = ty in PX.PACKED_TYPES
     if packed and not PX.can_unpack(f, ty):
         raise invalid_operation(f"glGetTexImage: packed type 0x{ty:X} with format 0x{f:X}")
-    if ty not in _GET_TYPES and not packed:
-        if ty in PX.TYPES:
-            raise NotEmulatedError(f"glGetTexImage of type 0x{ty:X}",
-                                   "GL_UNSIGNED_BYTE, _SHORT, _INT and GL_FLOAT are emulated")
+    if ty not in _GET_TYPES and not packed and ty not in _GET_SIGNED:
         raise invalid_enum(f"glGetTexImage type 0x{ty:X}")
     tex = bound(ctx, t)
     img = tex.levels.get(level)
@@ -458,6 +457,10 @@ def get_tex_image(ctx, target, level, fmt, gltype) -> np.ndarray | None:
     data = rebased[..., _GET_COMPONENTS[f]]
     if packed:
         return PX.pack_fields(data, ty)
+    if ty in _GET_SIGNED:
+        dt = _GET_SIGNED[ty]
+        top = float(np.iinfo(dt).max)
+        return np.floor(data.astype(np.float64) / 255.0 * top + 0.5).astype(dt)
     dtype, factor = _GET_TYPES[ty]
     if factor is None:
         # Mesa multiplies by the float reciprocal (not a correctly rounded division)
