@@ -624,9 +624,8 @@ def _limbo() -> Context:
         print(f"glemu: {caller} was called with no current GL context (before glutCreateWindow, "
               "or after its window was destroyed); such calls have no effect, as in OpenGL",
               file=sys.stderr)
-    ctx = _LIMBO[0]
-    _current.ctx = None  # Context() made it current; it must stay only the fallback
-    return ctx
+        _current.ctx = None  # Context() made itself current; it stays only the fallback
+    return _LIMBO[0]
 
 
 def release_limbo() -> None:

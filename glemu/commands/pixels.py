@@ -107,21 +107,22 @@ PACKED_LAYOUTS = {
 }
 
 
+def _fields(gltype: int) -> list[tuple[int, int]]:
+    """(shift, bits) of each field of a packed type, first component first."""
+    _dtype, widths, rev = PACKED_LAYOUTS[int(gltype)]
+    starts = np.cumsum((0,) + widths[:-1]) if rev else sum(widths) - np.cumsum(widths)
+    return [(int(s), bits) for s, bits in zip(starts, widths)]
+
+
 def unpack_fields(elements: np.ndarray, gltype: int) -> np.ndarray:
     """Packed pixels (h, w) of ``gltype`` -> (h, w, n) float32 components in [0, 1], each field
     c / (2^bits - 1), in the order of the format's components (section 3.6.4)."""
-    _dtype, widths, rev = PACKED_LAYOUTS[int(gltype)]
     e = elements.astype(np.uint64)
-    total = sum(widths)
-    out = np.empty(e.shape + (len(widths),), dtype=np.float32)
-    shift = 0 if rev else total
-    for i, bits in enumerate(widths):
-        if not rev:
-            shift -= bits
+    fields = _fields(gltype)
+    out = np.empty(e.shape + (len(fields),), dtype=np.float32)
+    for i, (shift, bits) in enumerate(fields):
         out[..., i] = ((e >> np.uint64(shift)) & np.uint64((1 << bits) - 1)) / float(
             (1 << bits) - 1)
-        if rev:
-            shift += bits
     return out
 
 
@@ -131,21 +132,15 @@ def pack_fields(components: np.ndarray, gltype: int) -> np.ndarray:
     reads them.  A field of fewer bits takes k (2^b - 1) / 255 rounded to the nearest; a wider
     one (10 bits) repeats the 8 bits into the low ones, as Mesa widens them (k << 2 | k >> 6 -
     within one step of the exact value, exact at 0 and 1)."""
-    dtype, widths, rev = PACKED_LAYOUTS[int(gltype)]
     k = np.asarray(components).astype(np.uint64)
     out = np.zeros(k.shape[:2], dtype=np.uint64)
-    shift = 0 if rev else sum(widths)
-    for i, bits in enumerate(widths):
-        if not rev:
-            shift -= bits
+    for i, (shift, bits) in enumerate(_fields(gltype)):
         if bits > 8:
             field = (k[..., i] << np.uint64(bits - 8)) | (k[..., i] >> np.uint64(16 - bits))
         else:
             field = (k[..., i] * ((1 << bits) - 1) * 2 + 255) // 510  # round(k (2^b-1) / 255)
         out |= field << np.uint64(shift)
-        if rev:
-            shift += bits
-    return out.astype(dtype)[..., None]
+    return out.astype(PACKED_LAYOUTS[int(gltype)][0])[..., None]
 
 
 #: Colour formats (Table 3.6) -> number of components.

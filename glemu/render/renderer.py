@@ -534,23 +534,33 @@ class Renderer:
             P.GL_LINES, vertices=len(corner))
         self.draw_calls += 1
 
-    def _draw_smooth_polygons(self, pv_mat: bool, keep: int, expand) -> None:
-        """GL_POLYGON_SMOOTH (section 3.5.6): the triangles drawn unindexed, each corner carrying
-        the edge flag of the polygon edge it starts, through shaders/polygon_smooth.geom, which
-        widens them across their boundary edges; ``keep``: the faces culling leaves (bit 0
-        front, bit 1 back)."""
-        st = self.state
+    def _upload_corners(self, pv_mat: bool, expand, outline: bool = False) -> int:
+        """The triangles of ``expand()`` unindexed in the polygon stream, each corner carrying
+        the edge flag of the polygon edge it starts and, with ``outline``, its neighbours along
+        its polygon's boundary: what the geometry passes (polygon modes, polygon smooth) read.
+        Returns the number of vertices."""
         vertices, idx, materials, edges = expand()
         if edges is None:
             edges = np.ones((len(idx) // 3, 3), dtype=bool)
         corner = np.ascontiguousarray(idx, dtype=np.int64)
-        prev, nxt = boundary_neighbours(corner.reshape(-1, 3), edges)
-        outline = np.concatenate([vertices[prev.reshape(-1), 0:4],
-                                  vertices[nxt.reshape(-1), 0:4]], axis=1)
+        around = None
+        if outline:
+            prev, nxt = boundary_neighbours(corner.reshape(-1, 3), edges)
+            around = np.ascontiguousarray(np.concatenate(
+                [vertices[prev.reshape(-1), 0:4], vertices[nxt.reshape(-1), 0:4]], axis=1),
+                dtype=np.float32)
         ex_m = materials[corner] if (materials is not None and pv_mat) else None
         self.poly_stream.upload(vertices[corner], np.arange(len(corner), dtype=np.int32), ex_m,
-                                edges.reshape(-1).astype(np.float32),
-                                outline=np.ascontiguousarray(outline, dtype=np.float32))
+                                edges.reshape(-1).astype(np.float32), outline=around)
+        return len(corner)
+
+    def _draw_smooth_polygons(self, pv_mat: bool, keep: int, expand) -> int:
+        """GL_POLYGON_SMOOTH (section 3.5.6): the triangles drawn unindexed through
+        shaders/polygon_smooth.geom, which widens them across their boundary edges; ``keep``:
+        the faces culling leaves (bit 0 front, bit 1 back).  Returns the number of vertices
+        left in the polygon stream (for the outline passes of the other faces)."""
+        st = self.state
+        count = self._upload_corners(pv_mat, expand, outline=True)
         key, prog = self._program(pv_mat, filled=True, smooth_fill=True)
         if "u_poly_state" in prog:  # read only where the face matters (two-sided lighting)
             prog["u_poly_state"].value = (1.0 if st.polygon.front_face == GL_CCW else 0.0,
@@ -559,8 +569,9 @@ class Renderer:
                             clip_mask=key.clip_mask, base_mode=P.GL_TRIANGLES)
         self._constant_texcoords(key, prog, self.poly_stream)
         self.poly_stream.vao(prog, materials=pv_mat, edges=True, indexed=False,
-                             outline=True).render(P.GL_TRIANGLES, vertices=len(corner))
+                             outline=True).render(P.GL_TRIANGLES, vertices=count)
         self.draw_calls += 1
+        return count
 
     def _draw_polygon_modes(self, source, first, count, pv_mat, user_cull, expand) -> None:
         st = self.state
@@ -569,8 +580,9 @@ class Renderer:
         faces = {GL_FILL: 0, GL_LINE: 0, GL_POINT: 0}
         faces[p.mode_front] |= 1 & keep
         faces[p.mode_back] |= 2 & keep
+        corners = None  # vertices in the polygon stream, once uploaded
         if faces[GL_FILL] and p.smooth:
-            self._draw_smooth_polygons(pv_mat, faces[GL_FILL], expand)
+            corners = self._draw_smooth_polygons(pv_mat, faces[GL_FILL], expand)
         elif faces[GL_FILL]:
             key, prog = self._program(pv_mat, filled=True)
             self._constant_texcoords(key, prog, source)
@@ -578,22 +590,14 @@ class Renderer:
                                 clip_mask=key.clip_mask, base_mode=P.GL_TRIANGLES)
             source.vao(prog, materials=pv_mat).render(P.GL_TRIANGLES, vertices=count, first=first)
             self.draw_calls += 1
-        vertices = idx = None
         for mode, output, base in ((GL_LINE, 1, P.GL_LINES), (GL_POINT, 2, P.GL_POINTS)):
             if not faces[mode]:
                 continue
             if mode == GL_LINE and st.line.stipple:
                 raise NotEmulatedError("GL_LINE_STIPPLE with glPolygonMode(GL_LINE)",
                                        "the stipple counter along polygon outlines")
-            if vertices is None:
-                vertices, idx, materials, edges = expand()
-                if edges is None:
-                    edges = np.ones((len(idx) // 3, 3), dtype=bool)
-                corner = np.ascontiguousarray(idx, dtype=np.int64)
-                ex_v = vertices[corner]
-                ex_m = materials[corner] if (materials is not None and pv_mat) else None
-                self.poly_stream.upload(ex_v, np.arange(len(corner), dtype=np.int32), ex_m,
-                                        edges.reshape(-1).astype(np.float32))
+            if corners is None:
+                corners = self._upload_corners(pv_mat, expand)
             key, prog = self._program(pv_mat, output, faces[mode], points=output == 2)
             self._constant_texcoords(key, prog, self.poly_stream)
             prog["u_poly_state"].value = (1.0 if p.front_face == GL_CCW else 0.0, 0.0, 0.0, 0.0)
@@ -608,7 +612,7 @@ class Renderer:
             self.pipeline.apply(st, cull=None, clip_mask=key.clip_mask, base_mode=base,
                                 point_size=self._point_size(key) if output == 2 else None)
             self.poly_stream.vao(prog, materials=pv_mat, edges=True, indexed=False).render(
-                P.GL_TRIANGLES, vertices=len(idx))
+                P.GL_TRIANGLES, vertices=corners)
             self.draw_calls += 1
 
     def release(self) -> None:
